@@ -42,5 +42,14 @@ endforeach()
 
 add_subdirectory(planner)
 
+# The subcommands of safeplan, one file each.
+add_library(safemotion_commands
+  commands/problem_flags.cpp
+  commands/plan_command.cpp
+  commands/trajectory_commands.cpp
+  commands/experiment_command.cpp
+)
+target_link_libraries(safemotion_commands PUBLIC safemotion_planner)
+
 add_executable(safeplan safeplan_main.cpp)
-target_link_libraries(safeplan PRIVATE safemotion_planner)
+target_link_libraries(safeplan PRIVATE safemotion_commands)

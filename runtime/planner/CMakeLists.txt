@@ -12,6 +12,7 @@ add_library(safemotion_planner
   ipopt_solver.cpp
   certify.cpp
   plan.cpp
+  summary.cpp
 )
 target_link_libraries(safemotion_planner PUBLIC safemotion_runtime safemotion_shipped
                       PRIVATE PkgConfig::IPOPT)

@@ -209,10 +209,7 @@ Json dense_json(const DenseCheck& d, const std::vector<Constraint>& constraints)
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples, const FineSettings& fine) {
   Verification v;
-  const Json empty = Json::object();
-  const Json& problem = doc.extra.contains("problem") ? doc.extra["problem"] : empty;
-  const Model model = apply_limit_overrides(mk.model, limits_from_json(problem, source), source);
-  v.constraints = build_constraints(model, *mk.kernels, constraint_options(doc.extra, source));
+  v.constraints = document_constraints(doc, mk, source);
   const Trajectory& t = doc.trajectory;
   v.dense = dense_check(*mk.kernels, t, v.constraints, samples);
   v.bounds = fine_bounds(*mk.kernels, t, v.constraints, fine, &v.dense);
@@ -246,6 +243,8 @@ Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKer
 
   // The boundary pose, for information (not part of the safety verdict).
   const KernelSet& k = *mk.kernels;
+  const Json empty = Json::object();
+  const Json& problem = doc.extra.contains("problem") ? doc.extra["problem"] : empty;
   Json boundary = Json::object();
   const char* ends[2] = {"start", "end"};
   TrajectorySample x;
@@ -261,8 +260,8 @@ Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKer
         {PoseComponent::Pitch, target.pitch}, {PoseComponent::Yaw, target.yaw}};
     for (const auto& [comp, value] : parts)
       if (value)
-        residuals[component_name(comp)] =
-            pose_residual(comp, pose_component(comp, model.planar, k.layout, out, nullptr), *value);
+        residuals[component_name(comp)] = pose_residual(
+            comp, pose_component(comp, mk.model.planar, k.layout, out, nullptr), *value);
     boundary[ends[e]] = {{"position",
                           {out[k.layout.tip_position], out[k.layout.tip_position + 1],
                            out[k.layout.tip_position + 2]}},

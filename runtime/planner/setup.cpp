@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "frontend/errors.hpp"
+#include "runtime/trajectory_report.hpp"
 
 namespace safemotion::planner {
 namespace {
@@ -202,6 +203,15 @@ std::map<std::string, LimitOverride> limits_from_json(const Json& problem,
     out[name == "all" ? "*" : name] = o;
   }
   return out;
+}
+
+std::vector<Constraint> document_constraints(const TrajectoryDocument& doc,
+                                             const ModelWithKernels& mk,
+                                             const std::string& source) {
+  const Json empty = Json::object();
+  const Json& problem = doc.extra.contains("problem") ? doc.extra["problem"] : empty;
+  const Model model = apply_limit_overrides(mk.model, limits_from_json(problem, source), source);
+  return build_constraints(model, *mk.kernels, constraint_options(doc.extra, source));
 }
 
 PoseTarget pose_target_from_json(const Json& problem, const char* key, const std::string& source) {

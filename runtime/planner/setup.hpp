@@ -10,6 +10,7 @@
 
 #include "frontend/model.hpp"
 #include "runtime/constraints.hpp"
+#include "runtime/model_kernels.hpp"
 #include "runtime/planner/boundary.hpp"
 #include "runtime/planner/nlp.hpp"
 #include "runtime/problem.hpp"
@@ -54,6 +55,12 @@ nlohmann::ordered_json problem_json(const Problem& problem);
 /// UserError naming SOURCE and the key on a malformed entry.
 std::map<std::string, LimitOverride> limits_from_json(const nlohmann::ordered_json& problem,
                                                       const std::string& source);
+
+/// The constraints with their real limits that a trajectory document states: the model's limits
+/// with the "problem" block's overrides, its ZMP and clearance options (what `safeplan eval`,
+/// `bound` and `verify` check).
+std::vector<Constraint> document_constraints(const TrajectoryDocument& doc,
+                                             const ModelWithKernels& mk, const std::string& source);
 
 /// The start and end targets of a "problem" block (unset when absent).
 PoseTarget pose_target_from_json(const nlohmann::ordered_json& problem, const char* key,

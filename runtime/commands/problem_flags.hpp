@@ -1,0 +1,27 @@
+// The flags that override a problem file's fields (design notes, section 8): shared by every
+// command that solves problems, so `plan` and `multistart` accept the same ones.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "runtime/problem.hpp"
+
+namespace safemotion {
+
+struct ProblemFlags {
+  std::string problem_file;  // PROBLEM (positional)
+  std::string method, cost, form;
+  int grid = 0, intervals = 0, splits = 0, order = 0, max_iterations = 0;
+  double tol = -1, margin = -1;
+  std::optional<std::uint64_t> seed;
+
+  /// Registers PROBLEM and the override flags on COMMAND.
+  void add_to(CLI::App& command);
+  /// Reads the problem file and applies the flags given on the command line.
+  Problem read() const;
+};
+
+}  // namespace safemotion

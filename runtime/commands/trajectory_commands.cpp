@@ -1,0 +1,114 @@
+// The commands that read a trajectory file: `safeplan eval`, `bound` and `verify` (design notes,
+// section 8). All three check the constraints the file states, with its limit overrides.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "frontend/errors.hpp"
+#include "runtime/commands/command.hpp"
+#include "runtime/kernel_set.hpp"
+#include "runtime/planner/certify.hpp"
+#include "runtime/planner/setup.hpp"
+#include "runtime/trajectory_report.hpp"
+
+namespace safemotion {
+namespace {
+
+struct LoadedTrajectory {
+  TrajectoryDocument doc;
+  ModelWithKernels mk;
+  std::vector<Constraint> constraints;
+};
+
+LoadedTrajectory load(const std::string& file) {
+  TrajectoryDocument doc = read_trajectory_file(file);
+  const std::string dir = std::filesystem::path(file).parent_path().string();
+  ModelWithKernels mk =
+      load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
+  std::vector<Constraint> constraints = planner::document_constraints(doc, mk, file);
+  return {std::move(doc), std::move(mk), std::move(constraints)};
+}
+
+}  // namespace
+
+Command add_eval_command(CLI::App& app) {
+  struct Flags {
+    std::string file;
+    double s = 0.0;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "every signal and constraint of a trajectory at normalised time S");
+  cmd->add_option("TRAJ", f->file, "trajectory file (JSON)")->required();
+  cmd->add_option("--s", f->s, "normalised time in [0, 1]")
+      ->required()
+      ->check(CLI::Range(0.0, 1.0));
+  return {cmd, [f] {
+            const LoadedTrajectory t = load(f->file);
+            std::cout << evaluate_report(t.mk, t.doc.trajectory, t.constraints, f->s).dump(2)
+                      << "\n";
+            return 0;
+          }};
+}
+
+Command add_bound_command(CLI::App& app) {
+  struct Flags {
+    std::string file, form = "natural";
+    double from = 0.0, to = 1.0, tol = -1.0;
+    int splits = 1, order = 2;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* cmd = app.add_subcommand(
+      "bound", "guaranteed enclosures of every signal and constraint over [S0, S1]");
+  cmd->add_option("TRAJ", f->file, "trajectory file (JSON)")->required();
+  cmd->add_option("--from", f->from, "start of the interval (normalised time)")
+      ->required()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--to", f->to, "end of the interval (normalised time)")
+      ->required()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--form", f->form, "inclusion form")
+      ->check(CLI::IsMember({"natural", "centered", "taylor"}));
+  cmd->add_option("--order", f->order, "Taylor order for --form taylor")
+      ->check(CLI::Range(1, kMaxTaylorOrder));
+  cmd->add_option("--splits", f->splits, "uniform sub-intervals (N_b)")
+      ->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--tol", f->tol,
+                  "adaptive bisection: stop when each constraint's bound is within TOL of its max");
+  return {cmd, [f] {
+            if (f->to < f->from)
+              throw UserError("--to " + std::to_string(f->to) + ": expected >= --from " +
+                              std::to_string(f->from));
+            const LoadedTrajectory t = load(f->file);
+            BoundSettings settings;
+            settings.form = parse_form(f->form);
+            settings.order = f->order;
+            settings.splits = f->splits;
+            std::cout << bound_report(t.mk, t.doc.trajectory, t.constraints, f->from, f->to,
+                                      settings, f->tol)
+                             .dump(2)
+                      << "\n";
+            return 0;
+          }};
+}
+
+Command add_verify_command(CLI::App& app) {
+  struct Flags {
+    std::string file;
+    int samples = 100000;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* cmd =
+      app.add_subcommand("verify", "dense sampling and guaranteed bounds (exit 0 iff safe)");
+  cmd->add_option("TRAJ", f->file, "trajectory file (JSON)")->required();
+  cmd->add_option("--samples", f->samples, "dense samples")->check(CLI::Range(2, 1 << 28));
+  return {cmd, [f] {
+            const LoadedTrajectory t = load(f->file);
+            const planner::Verification v =
+                planner::verify_trajectory(t.doc, t.mk, f->file, f->samples);
+            std::cout << v.report.dump(2) << "\n";
+            return v.certified ? 0 : 1;
+          }};
+}
+
+}  // namespace safemotion
