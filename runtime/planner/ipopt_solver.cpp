@@ -33,8 +33,15 @@ double to_ipopt(double bound) {
 
 class PlannerTnlp : public Ipopt::TNLP {
  public:
-  PlannerTnlp(PlannerNlp& nlp, const std::vector<double>& x0, SolveOutcome& out)
-      : nlp_(nlp), x0_(x0), out_(out) {}
+  PlannerTnlp(PlannerNlp& nlp, const std::vector<double>& x0, const IpoptSettings& settings,
+              SolveOutcome& out)
+      : nlp_(nlp), x0_(x0), settings_(settings), out_(out) {
+    nlp_.constraint_bounds(g_lo_, g_hi_);
+  }
+
+  /// Whether the solve stopped on the stall rule (IpoptSettings::stall_iterations); the best
+  /// feasible point is then in out.x.
+  bool stalled() const { return stalled_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -78,8 +85,38 @@ class PlannerTnlp : public Ipopt::TNLP {
     return guarded([&] { return nlp_.cost(x, v, grad_f); });
   }
 
-  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    return guarded([&] { return nlp_.constraints(x, g); });
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    return guarded([&] {
+      if (!nlp_.constraints(x, g)) return false;
+      if (settings_.stall_iterations > 0) remember_if_feasible(n, x, m, g);
+      return true;
+    });
+  }
+
+  // Stop once the best feasible cost has not improved by stall_change (relative) for
+  // stall_iterations iterations: on the safe rows, which are not differentiable where the
+  // maximum moves between sub-intervals, Ipopt's dual infeasibility never settles and the
+  // iterates wander around the optimum.
+  // Iterations count only while the iterates hover at the best point's cost (stall_hover,
+  // relative) with the barrier parameter down to stall_mu: before that the central path holds
+  // them away from the active limits, and an iterate far from the best one is still travelling.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number, Number,
+                             Number mu, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (settings_.stall_iterations <= 0 || best_x_.empty()) return true;
+    if (mu > settings_.stall_mu ||
+        std::abs(obj_value - best_cost_) > settings_.stall_hover * std::abs(best_cost_)) {
+      window_cost_ = best_cost_;
+      window_start_ = iter;
+      return true;
+    }
+    if (best_cost_ < window_cost_ - settings_.stall_change * std::abs(window_cost_)) {
+      window_cost_ = best_cost_;
+      window_start_ = iter;
+    }
+    if (iter - window_start_ < settings_.stall_iterations) return true;
+    stalled_ = true;
+    return false;
   }
 
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
@@ -100,6 +137,10 @@ class PlannerTnlp : public Ipopt::TNLP {
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     if (x) out_.x.assign(x, x + n);
     out_.cost = obj_value;
+    if (stalled_) {
+      out_.x = best_x_;
+      out_.cost = best_cost_;
+    }
   }
 
  private:
@@ -115,9 +156,34 @@ class PlannerTnlp : public Ipopt::TNLP {
     }
   }
 
+  // Keeps X when it meets every equality to constr_viol_tol and every inequality to its limit
+  // (to stall_constr_viol relative to the limit's scale: the planning limits carry the margin)
+  // with a lower cost than the best so far.
+  void remember_if_feasible(Index n, const Number* x, Index m, const Number* g) {
+    for (Index i = 0; i < m; ++i) {
+      const double lo = g_lo_[static_cast<size_t>(i)], hi = g_hi_[static_cast<size_t>(i)];
+      if (lo == hi) {
+        if (!(std::abs(g[i] - hi) <= settings_.constr_viol_tol)) return;
+      } else if (!(g[i] <= hi + settings_.stall_constr_viol * std::max(1.0, std::abs(hi)))) {
+        return;
+      }
+    }
+    double cost = 0.0;
+    if (!nlp_.cost(x, cost, nullptr) || !(cost < best_cost_)) return;
+    best_cost_ = cost;
+    best_x_.assign(x, x + n);
+  }
+
   PlannerNlp& nlp_;
   const std::vector<double>& x0_;
+  const IpoptSettings& settings_;
   SolveOutcome& out_;
+  std::vector<double> g_lo_, g_hi_;
+  std::vector<double> best_x_;
+  double best_cost_ = std::numeric_limits<double>::infinity();
+  double window_cost_ = std::numeric_limits<double>::infinity();
+  Index window_start_ = 0;
+  bool stalled_ = false;
 };
 
 std::string status_text(Ipopt::ApplicationReturnStatus s) {
@@ -230,7 +296,7 @@ SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
                               const IpoptSettings& settings) {
   std::lock_guard<std::mutex> lock(solver_mutex());
   SolveOutcome out;
-  Ipopt::SmartPtr<PlannerTnlp> tnlp = new PlannerTnlp(nlp, x0, out);
+  Ipopt::SmartPtr<PlannerTnlp> tnlp = new PlannerTnlp(nlp, x0, settings, out);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
   o.SetStringValue("sb", "yes");  // no banner
@@ -262,8 +328,9 @@ SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   out.ipopt_status = static_cast<int>(status);
-  out.status = status_text(status);
-  out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  out.status = tnlp->stalled() ? "solved_stalled" : status_text(status);
+  out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
+                  tnlp->stalled();
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
   if (!out.error.empty() && !out.converged) out.status += " (" + out.error + ")";
   return out;

@@ -6,8 +6,8 @@
 // limits are not relaxed, so a converged point meets the limits the solver was given up to its
 // constraint residual), and constr_viol_tol equal to the equality tolerance; print_level 0 and no
 // banner unless verbose. No ipopt.opt file is read. Ipopt's result maps to a status string:
-//   solved, solved_to_acceptable_level, infeasible, max_iterations, max_cpu_time,
-//   failed: <reason>
+//   solved, solved_to_acceptable_level, solved_stalled (IpoptSettings::stall_iterations),
+//   infeasible, max_iterations, max_cpu_time, failed: <reason>
 //
 // Debian's MUMPS is not thread-safe: solves are serialised by a process-wide mutex (run
 // concurrent solves in separate processes).
@@ -28,15 +28,23 @@ struct IpoptSettings {
   int max_iterations = 500;
   int memory = 6;  // limited_memory_max_history (the planner uses 2 n: with Ipopt's default 6
                    // the L-BFGS model of 19 parameters wanders for hundreds of iterations)
-  /// > 0: also stop, as "solved_to_acceptable_level", when for this many consecutive iterations
-  /// the constraint violation is <= stall_constr_viol, complementarity <= stall_complementarity
-  /// and the objective changes by less than stall_change (relative), whatever the dual
-  /// infeasibility. For the safe discretisation, whose rows are not differentiable where the
-  /// maximum moves between sub-intervals or is attained on a whole interval.
+  /// > 0: two more ways to stop, whatever the dual infeasibility, for the safe discretisation,
+  /// whose rows are not differentiable where the maximum moves between sub-intervals or is
+  /// attained on a whole interval:
+  ///  - Ipopt's acceptable level ("solved_to_acceptable_level"): for this many consecutive
+  ///    iterations the constraint violation is <= stall_constr_viol, complementarity <=
+  ///    stall_complementarity and the objective changes by less than stall_change (relative);
+  ///  - the stall rule ("solved_stalled"): every evaluated point that meets the equalities to
+  ///    constr_viol_tol and the inequalities to stall_constr_viol (relative to each limit's
+  ///    scale) is a candidate; when the best candidate's cost has not improved by stall_change
+  ///    (relative) for this many iterations that hover at its cost (stall_hover) with the
+  ///    barrier parameter down to stall_mu, the solve stops and returns the best candidate.
   int stall_iterations = 0;
   double stall_change = 1e-8;
   double stall_constr_viol = 1e-9;
   double stall_complementarity = 1e-7;
+  double stall_mu = 1e-6;     // the stall rule counts iterations at mu <= stall_mu
+  double stall_hover = 1e-6;  // whose cost is within this (relative) of the best candidate's
   int mumps_pivot_order = 6;  // QAMD: 2-3x faster than the automatic choice on these KKT systems
   bool verbose = false;       // Ipopt's iteration log on stdout (print_level 5)
   /// Further Ipopt options, NAME=VALUE, applied last (integer, number or string by the value's

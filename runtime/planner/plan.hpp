@@ -4,7 +4,8 @@
 // dense check.
 //
 // Outcomes (PlanResult::exit_code, what `safeplan plan` exits with):
-//   0  the solver converged (status solved or solved_to_acceptable_level); for the safe method
+//   0  the solver converged (status solved, solved_to_acceptable_level or solved_stalled: see
+//      ipopt_solver.hpp); for the safe method
 //      the certificate also holds (every guaranteed bound within its real limit, no tolerance).
 //      The document is complete and should be written.
 //   1  the solver failed (status infeasible, max_iterations, failed: ...): no document, nothing

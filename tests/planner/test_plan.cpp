@@ -82,7 +82,10 @@ Verification check_file(const PlanResult& r, const Problem& p, const TempDir& di
 }
 
 void expect_solved(const PlanResult& r) {
-  EXPECT_EQ(r.solve.status, "solved") << r.message;
+  EXPECT_TRUE(r.solve.converged) << r.message;
+  EXPECT_TRUE(r.solve.status == "solved" || r.solve.status == "solved_to_acceptable_level" ||
+              r.solve.status == "solved_stalled")
+      << r.solve.status;
   EXPECT_EQ(r.exit_code, 0) << r.message;
   ASSERT_TRUE(r.document.has_value());
   ASSERT_TRUE(r.certificate.has_value());
