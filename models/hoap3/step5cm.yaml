@@ -33,10 +33,14 @@ boundary:
   start: {x: -0.05, z: 0.0, pitch: 0.0}
   end: {x: 0.05, z: 0.0, pitch: 0.0}
 
-# Bounds on the step duration T, seconds. The paper's time-minimal 5 cm steps
-# take 1.055 to 1.905 s (tables II and III); these bounds only keep T
-# positive and finite.
-duration: [0.1, 3.0]
+# Bounds on the step duration T, seconds. They only keep T positive and
+# finite: neither binds at the time-minimum, which the limits below set.
+# The paper's time-minimal 5 cm steps take 1.055 to 1.905 s (tables II and
+# III); on this model, with the assumed 5 rad/s, the shortest certified 5 cm
+# step takes 0.048 s (the velocities bind, at the step's ends). The paper's
+# velocity limits are not published, so its figure cannot be reproduced, and
+# the model is not tuned to match it (docs/RESULTS.md).
+duration: [0.01, 3.0]
 
 # Joint position, velocity and torque limits (section III-D, eq. 12) come from
 # the URDF, which carries the figures of the facts sheet

@@ -101,7 +101,8 @@ Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
       c.failure = std::to_string(failed) + " of " + std::to_string(c.entries.size()) +
                   " bounds exceed their limits (worst: " +
                   constraints[static_cast<size_t>(worst->constraint)].name + " on interval " +
-                  std::to_string(worst->interval) + ", bound " + number(worst->bound) +
+                  std::to_string(worst->interval + 1) + " of " +
+                  std::to_string(settings.intervals) + ", bound " + number(worst->bound) +
                   " > limit " + number(worst->limit) + ")";
   } catch (const std::exception& e) {
     c.certified = false;

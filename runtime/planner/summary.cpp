@@ -1,5 +1,7 @@
 #include "runtime/planner/summary.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -23,6 +25,26 @@ std::string method_line(const Problem& p) {
   return line + ", N_b = " + std::to_string(d.splits);
 }
 
+// Margins in different units (rad, N m, m, N) compared on one scale: relative to the limit
+// where it is larger than 1, absolute below (limits of 0, such as the ratio-free ZMP rows).
+double relative(double margin, double limit) { return margin / std::max(1.0, std::abs(limit)); }
+
+std::string dense_line(const PlanResult& r, double duration) {
+  const DenseCheck& d = *r.dense;
+  std::string line = std::to_string(d.samples) + " samples, ";
+  if (!d.violated) return line + "no violation";
+  size_t worst = 0;
+  for (size_t i = 0; i < d.items.size(); ++i) {
+    const double lim = r.constraints[i].limit, wl = r.constraints[worst].limit;
+    if (relative(d.items[i].worst - lim, lim) > relative(d.items[worst].worst - wl, wl)) worst = i;
+  }
+  const Constraint& c = r.constraints[worst];
+  const DenseCheck::Item& it = d.items[worst];
+  return line + "VIOLATED: worst " + c.name + " = " + format("%.6g", it.worst) + " > " +
+         format("%.6g", c.limit) + " at s = " + format("%.4f", it.at) +
+         " (t = " + format("%.4g", it.at * duration) + " s)";
+}
+
 }  // namespace
 
 std::string plan_summary(const Problem& problem, const PlanResult& r) {
@@ -39,7 +61,8 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
     const Certificate& c = *r.certificate;
     const CertificateEntry* worst = nullptr;
     for (const CertificateEntry& e : c.entries)
-      if (!worst || !(e.margin() >= worst->margin())) worst = &e;
+      if (!worst || !(relative(e.margin(), e.limit) >= relative(worst->margin(), worst->limit)))
+        worst = &e;
     out << "  certified   " << (r.certified ? "yes" : "no");
     if (!r.certified && !c.failure.empty()) out << " (" << c.failure << ")";
     out << "\n";
@@ -48,9 +71,7 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
           << r.constraints[worst->constraint].name << ", interval " << worst->interval + 1 << " of "
           << c.settings.intervals << ")\n";
   }
-  if (r.dense)
-    out << "  dense check " << r.dense->samples << " samples, "
-        << (r.dense->violated ? "VIOLATED" : "no violation") << "\n";
+  if (r.dense) out << "  dense check " << dense_line(r, t.duration()) << "\n";
   return out.str();
 }
 

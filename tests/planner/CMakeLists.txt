@@ -5,7 +5,7 @@ add_executable(test_planner
   test_plan.cpp
 )
 target_include_directories(test_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_planner PRIVATE safemotion_planner GTest::gtest_main)
+target_link_libraries(test_planner PRIVATE safemotion_planner safemotion_shipped GTest::gtest_main)
 target_compile_definitions(test_planner PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_planner TEST_PREFIX "planner." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS planner)
@@ -13,5 +13,11 @@ gtest_discover_tests(test_planner TEST_PREFIX "planner." DISCOVERY_MODE PRE_TEST
 # The planner's figures (median solve time, iterations, evaluations over seeds); not a test.
 add_executable(planner_figures planner_figures.cpp)
 target_include_directories(planner_figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(planner_figures PRIVATE safemotion_planner)
+target_link_libraries(planner_figures PRIVATE safemotion_planner safemotion_shipped)
 target_compile_definitions(planner_figures PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# safeplan plan on bad input and on a solver failure: exit codes, messages, no file written over.
+find_program(BASH_EXECUTABLE bash REQUIRED)
+add_test(NAME planner.plan_cli COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli_test.sh
+                                       $<TARGET_FILE:safeplan> ${PROJECT_SOURCE_DIR})
+set_tests_properties(planner.plan_cli PROPERTIES LABELS planner TIMEOUT 120)

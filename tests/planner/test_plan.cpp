@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -154,6 +155,38 @@ TEST(Plan, SafeEnergySolvesCertifiesAndVerifies) {
   TempDir dir;
   const Verification v = check_file(r, p, dir);
   EXPECT_TRUE(v.certified) << v.report.dump(2);
+}
+
+// The paper's phenomenon (figures 2 and 5): a classical time-minimum 7 cm step on a 10-point
+// grid meets every limit at the nodes and breaks one between them. With the facts sheet's assumed
+// 5 rad/s the optimum is velocity-bound, and a one-segment cubic's velocity peaks at s = 0 and 1,
+// which are nodes of every grid: no violation (docs/RESULTS.md). With 50 rad/s the torque and ZMP
+// rows bind inside the step and the dense check finds a violation between two nodes.
+TEST(Plan, ClassicalSevenCmOnTenNodesViolatesBetweenThem) {
+  Problem p = step_problem(MethodKind::Classical, CostKind::Time, 0.07);
+  p.duration = {0.01, 3.0};
+  p.discretisation.grid = 10;
+  p.limits["*"].velocity = 50.0;  // "all" in a problem file
+  p.seed = 1;
+  const ModelWithKernels mk = step_model(p);
+  const PlanResult r = plan(p, mk);
+  ASSERT_TRUE(r.solve.converged) << r.message;
+  ASSERT_TRUE(r.dense.has_value());
+  EXPECT_TRUE(r.dense->violated);
+  EXPECT_FALSE(r.certified);
+  double excess = 0.0, at = 0.0;
+  std::string name;
+  for (size_t i = 0; i < r.constraints.size(); ++i)
+    if (r.dense->items[i].worst - r.constraints[i].limit > excess) {
+      excess = r.dense->items[i].worst - r.constraints[i].limit;
+      at = r.dense->items[i].at;
+      name = r.constraints[i].name;
+    }
+  ASSERT_GT(excess, 0.0);
+  const double node = std::round(at * 9.0) / 9.0;
+  EXPECT_GT(std::abs(at - node), 1e-3) << name << " exceeds its limit at a node, s = " << at;
+  std::printf("classical 7 cm, 10 nodes: T = %.6f s; worst violation %s by %.4g at s = %.4f\n",
+              r.document->trajectory.duration(), name.c_str(), excess, at);
 }
 
 TEST(Plan, SameSeedRepeatsBitForBit) {

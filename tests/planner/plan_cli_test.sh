@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# `safeplan plan` end to end on bad input and on a solver failure:
+#   - a malformed problem file, a problem whose URDF is missing or does not parse, a bad flag:
+#     exit 2, the message names the file and the key, and no output file appears;
+#   - impossible bounds (a step shorter than the velocity limits allow): the solver's status,
+#     exit 1, and an output file already there is left exactly as it was.
+#   plan_cli_test.sh SAFEPLAN SOURCE_DIR
+set -u
+safeplan=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# expect NAME EXIT SUBSTRING... -- ARGS...: runs safeplan ARGS and checks its exit and stderr.
+expect() {
+  local name=$1 code=$2
+  shift 2
+  local subs=()
+  while [ "$1" != -- ]; do
+    subs+=("$1")
+    shift
+  done
+  shift
+  "$safeplan" "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  [ "$got" -eq "$code" ] || fail "$name: exit $got, expected $code"
+  for s in "${subs[@]}"; do
+    grep -qiF -- "$s" "$work/err" || fail "$name: stderr lacks '$s'"
+  done
+  if [ "$failures" -gt 0 ]; then
+    echo "--- $name stderr ---"
+    cat "$work/err"
+  fi
+}
+
+problems=$src/tests/runtime/problems
+expect unknown_key 2 unknown_top_key.yaml discretization -- \
+  plan "$problems/unknown_top_key.yaml" -o "$work/a.json"
+[ -e "$work/a.json" ] && fail "unknown_key: an output file was written"
+
+expect urdf_missing 2 no_such_robot.urdf model.urdf -- \
+  plan "$problems/model_urdf_not_found.yaml" -o "$work/b.json"
+[ -e "$work/b.json" ] && fail "urdf_missing: an output file was written"
+
+sed -e "s|urdf: hoap3.urdf|urdf: $src/tests/error/cases/garbage.urdf|" \
+  "$src/models/hoap3/step5cm.yaml" >"$work/garbage_urdf.yaml"
+expect urdf_unreadable 2 garbage.urdf -- \
+  plan "$work/garbage_urdf.yaml" -o "$work/e.json"
+[ -e "$work/e.json" ] && fail "urdf_unreadable: an output file was written"
+
+expect bad_flag 2 --method -- \
+  plan "$src/models/hoap3/step5cm.yaml" --method gridless -o "$work/c.json"
+
+# At 5 rad/s the shortest 5 cm step takes 0.0477 s: [0.01, 0.011] is infeasible.
+sed -e "s|^duration: .*|duration: [0.01, 0.011]|" \
+  -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" \
+  -e "s|max_iterations: .*|max_iterations: 40|" \
+  "$src/models/hoap3/step5cm.yaml" >"$work/impossible.yaml"
+echo "precious" >"$work/d.json"
+expect impossible 1 "no trajectory" "nothing written" -- \
+  plan "$work/impossible.yaml" --method classical -o "$work/d.json"
+[ "$(cat "$work/d.json")" = precious ] || fail "impossible: the existing output was overwritten"
+[ -z "$(find "$work" -name 'd.json?*')" ] || fail "impossible: a temporary file was left behind"
+
+[ "$failures" -eq 0 ] && echo "plan_cli_test: all cases pass"
+[ "$failures" -eq 0 ]
