@@ -9,6 +9,7 @@ add_library(safemotion_planner
   nlp.cpp
   setup.cpp
   initial_guess.cpp
+  dense_bfgs.cpp
   ipopt_solver.cpp
   certify.cpp
   plan.cpp

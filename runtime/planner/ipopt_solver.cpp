@@ -14,7 +14,10 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
+
+#include "runtime/planner/dense_bfgs.hpp"
 
 namespace safemotion::planner {
 namespace {
@@ -48,7 +51,7 @@ class PlannerTnlp : public Ipopt::TNLP {
     n = nlp_.num_variables();
     m = nlp_.num_constraints();
     nnz_jac_g = static_cast<Index>(nlp_.jacobian_structure().size());
-    nnz_h_lag = 0;
+    nnz_h_lag = settings_.dense_hessian ? n * (n + 1) / 2 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -80,9 +83,16 @@ class PlannerTnlp : public Ipopt::TNLP {
     return guarded([&] { return nlp_.cost(x, obj_value, nullptr); });
   }
 
-  bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
     double v = 0.0;
-    return guarded([&] { return nlp_.cost(x, v, grad_f); });
+    return guarded([&] {
+      if (!nlp_.cost(x, v, grad_f)) return false;
+      if (settings_.dense_hessian) {
+        grad_at_.assign(x, x + n);
+        grad_.assign(grad_f, grad_f + n);
+      }
+      return true;
+    });
   }
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
@@ -103,23 +113,25 @@ class PlannerTnlp : public Ipopt::TNLP {
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number, Number,
                              Number mu, Number, Number, Number, Number, Index,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    if (settings_.stall_iterations <= 0 || best_x_.empty()) return true;
-    if (mu > settings_.stall_mu ||
-        std::abs(obj_value - best_cost_) > settings_.stall_hover * std::abs(best_cost_)) {
+    if (settings_.stall_iterations <= 0) return true;
+    const bool hovering =
+        !best_x_.empty() && mu <= settings_.stall_mu &&
+        std::abs(obj_value - best_cost_) <= settings_.stall_hover * std::abs(best_cost_);
+    const bool improved =
+        std::isfinite(window_cost_)
+            ? best_cost_ < window_cost_ - settings_.stall_change * std::abs(window_cost_)
+            : !best_x_.empty();
+    if (!hovering || improved) {
       window_cost_ = best_cost_;
       window_start_ = iter;
       return true;
-    }
-    if (best_cost_ < window_cost_ - settings_.stall_change * std::abs(window_cost_)) {
-      window_cost_ = best_cost_;
-      window_start_ = iter;
     }
     if (iter - window_start_ < settings_.stall_iterations) return true;
     stalled_ = true;
     return false;
   }
 
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
                   Number* values) override {
     if (!values) {  // the structural pattern
       const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
@@ -129,7 +141,61 @@ class PlannerTnlp : public Ipopt::TNLP {
       }
       return true;
     }
-    return guarded([&] { return nlp_.jacobian_values(x, values); });
+    return guarded([&] {
+      if (!nlp_.jacobian_values(x, values)) return false;
+      if (settings_.dense_hessian) {
+        jac_at_.assign(x, x + n);
+        jac_.assign(values, values + nele);
+      }
+      return true;
+    });
+  }
+
+  // The dense BFGS model (IpoptSettings::dense_hessian): updated with the secant pair of the
+  // Lagrangian, with this call's multipliers, between the last point and this one.
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index, Index* iRow, Index* jCol, Number* values) override {
+    if (!values) {
+      Index k = 0;
+      for (Index i = 0; i < n; ++i)
+        for (Index j = 0; j <= i; ++j) {
+          iRow[k] = i;
+          jCol[k] = j;
+          ++k;
+        }
+      return true;
+    }
+    return guarded([&] {
+      const std::vector<double> at(x, x + n);
+      if (grad_at_ != at) {
+        double v = 0.0;
+        grad_.resize(static_cast<size_t>(n));
+        if (!nlp_.cost(x, v, grad_.data())) return false;
+        grad_at_ = at;
+      }
+      if (jac_at_ != at) {
+        jac_.resize(nlp_.jacobian_structure().size());
+        if (!nlp_.jacobian_values(x, jac_.data())) return false;
+        jac_at_ = at;
+      }
+      if (!hessian_) hessian_.emplace(n);
+      if (!previous_at_.empty() && previous_at_ != at) {
+        const std::vector<double> now = lagrangian_gradient(obj_factor, grad_, jac_, m, lambda),
+                                  before = lagrangian_gradient(obj_factor, previous_grad_,
+                                                               previous_jac_, m, lambda);
+        std::vector<double> step(at.size()), change(at.size());
+        for (size_t i = 0; i < at.size(); ++i) {
+          step[i] = at[i] - previous_at_[i];
+          change[i] = now[i] - before[i];
+        }
+        hessian_->update(step, change);
+      }
+      previous_at_ = at;
+      previous_grad_ = grad_;
+      previous_jac_ = jac_;
+      hessian_->lower_triangle(values);
+      return true;
+    });
   }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
@@ -154,6 +220,17 @@ class PlannerTnlp : public Ipopt::TNLP {
       if (out_.error.empty()) out_.error = e.what();
       return false;
     }
+  }
+
+  std::vector<double> lagrangian_gradient(double obj_factor, const std::vector<double>& grad,
+                                          const std::vector<double>& jac, Index m,
+                                          const Number* lambda) const {
+    std::vector<double> out(grad.size());
+    for (size_t i = 0; i < grad.size(); ++i) out[i] = obj_factor * grad[i];
+    const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
+    for (size_t e = 0; e < st.size(); ++e)
+      if (st[e].first < m) out[static_cast<size_t>(st[e].second)] += jac[e] * lambda[st[e].first];
+    return out;
   }
 
   // Keeps X when it meets every equality to constr_viol_tol and every inequality to its limit
@@ -184,6 +261,9 @@ class PlannerTnlp : public Ipopt::TNLP {
   double window_cost_ = std::numeric_limits<double>::infinity();
   Index window_start_ = 0;
   bool stalled_ = false;
+  std::optional<DenseBfgs> hessian_;
+  std::vector<double> grad_at_, grad_, jac_at_, jac_;  // the last gradient and Jacobian, and where
+  std::vector<double> previous_at_, previous_grad_, previous_jac_;  // at the last eval_h
 };
 
 std::string status_text(Ipopt::ApplicationReturnStatus s) {
@@ -247,7 +327,7 @@ std::vector<std::pair<std::string, std::string>> ipopt_options(const IpoptSettin
     return std::string(buf);
   };
   std::vector<std::pair<std::string, std::string>> o = {
-      {"hessian_approximation", "limited-memory"},
+      {"hessian_approximation", s.dense_hessian ? "exact" : "limited-memory"},
       {"limited_memory_max_history", std::to_string(s.memory)},
       {"tol", num(s.tol)},
       {"constr_viol_tol", num(s.constr_viol_tol)},

@@ -1,6 +1,7 @@
 // Solving a PlannerNlp with Ipopt through a TNLP (Debian's Ipopt 3.11.9 with MUMPS).
 //
-// Options: limited-memory Hessian (hessian_approximation limited-memory, history from the
+// Options: the Hessian of the Lagrangian from a dense damped BFGS model of ours
+// (hessian_approximation exact, dense_bfgs.hpp) or Ipopt's limited-memory one (history from the
 // settings), tol and max_iter from the settings, mu_strategy adaptive, nlp_scaling_method
 // gradient-based, bound_relax_factor 0 (the duration and control-point bounds and the constraint
 // limits are not relaxed, so a converged point meets the limits the solver was given up to its
@@ -39,6 +40,10 @@ struct IpoptSettings {
   ///    scale) is a candidate; when the best candidate's cost has not improved by stall_change
   ///    (relative) for this many iterations that hover at its cost (stall_hover) with the
   ///    barrier parameter down to stall_mu, the solve stops and returns the best candidate.
+  /// Ipopt's Hessian: a dense damped BFGS matrix of the Lagrangian (dense_bfgs.hpp), handed
+  /// to Ipopt as exact; false: Ipopt's limited-memory model with `memory` pairs. The dense
+  /// matrix solves the 5 cm step 1.2-2.5x faster (docs/PERFORMANCE.md).
+  bool dense_hessian = true;
   int stall_iterations = 0;
   double stall_change = 1e-8;
   double stall_constr_viol = 1e-9;

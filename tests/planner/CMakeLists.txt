@@ -1,6 +1,7 @@
 # The planner: NLP gradients against finite differences, equality rank, end-to-end solves of the
 # paper's 5 cm step (both methods, both costs), certification and verification, failures.
 add_executable(test_planner
+  test_dense_bfgs.cpp
   test_nlp.cpp
   test_plan.cpp
 )
