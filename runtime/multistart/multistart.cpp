@@ -1,0 +1,168 @@
+#include "runtime/multistart/multistart.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <set>
+#include <vector>
+
+#include "frontend/errors.hpp"
+#include "runtime/multistart/atomic_write.hpp"
+#include "runtime/multistart/progress.hpp"
+#include "runtime/multistart/results_file.hpp"
+#include "runtime/multistart/summary.hpp"
+#include "runtime/multistart/worker_pool.hpp"
+#include "runtime/planner/plan.hpp"
+#include "runtime/planner/setup.hpp"
+
+namespace safemotion::multistart {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The child's side of a run: one plan() (the only place Ipopt is touched), as a CSV line.
+std::string run_one(Problem problem, std::uint64_t seed, const ModelWithKernels& mk,
+                    int dense_samples) {
+  problem.seed = seed;
+  planner::PlanOptions options;
+  options.dense_samples = dense_samples;
+  const auto start = std::chrono::steady_clock::now();
+  const planner::PlanResult result = planner::plan(problem, mk, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return csv_row(record_from_plan(problem, result, seconds));
+}
+
+Summary write_summary(const std::vector<RunRecord>& records, double resolution,
+                      const Json& settings, const std::string& results, std::ostream& out) {
+  const Summary s = summarise(records, resolution);
+  const std::string md = summary_markdown(s, settings);
+  const std::string base = summary_base(results);
+  write_file_atomically(base + ".summary.md", md);
+  write_file_atomically(base + ".summary.json", summary_json(s, settings, results).dump(2) + "\n");
+  out << md << std::flush;
+  return s;
+}
+
+}  // namespace
+
+std::string summary_base(const std::string& results) {
+  const std::string suffix = ".csv";
+  if (results.size() > suffix.size() &&
+      results.compare(results.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return results.substr(0, results.size() - suffix.size());
+  return results;
+}
+
+Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
+                         const MultistartOptions& options) {
+  if (!mk.kernels) throw InternalError("multistart: no kernels for the model");
+  Json problem = planner::problem_json(p);
+  problem.erase("source");
+  const Discretisation& d = p.discretisation;
+  // Only what the method uses: --grid does not change a safe batch, --splits a classical one.
+  Json discretisation = Json::object();
+  if (d.method == MethodKind::Classical) {
+    discretisation["grid"] = d.grid;
+  } else {
+    discretisation["intervals"] = d.intervals;
+    discretisation["form"] = d.form;
+    if (d.form == "taylor") discretisation["order"] = d.order;
+    if (d.tol > 0.0)
+      discretisation["tol"] = d.tol;
+    else
+      discretisation["splits"] = d.splits;
+  }
+  return {{"problem_file", options.problem_file},
+          {"method", d.method == MethodKind::Safe ? "safe" : "classical"},
+          {"cost", p.cost == CostKind::Time ? "time" : "energy"},
+          {"model",
+           {{"hash", mk.kernels->model_hash},
+            {"root", p.model.root},
+            {"tip", p.model.tip},
+            {"plane", p.model.plane}}},
+          {"problem", problem},
+          {"discretisation", discretisation},
+          {"solver",
+           {{"tol", p.solver.tol},
+            {"max_iterations", p.solver.max_iterations},
+            {"margin", p.solver.margin}}},
+          {"dense_samples", options.dense_samples}};
+}
+
+int run_multistart(const Problem& problem, const ModelWithKernels& mk,
+                   const MultistartOptions& options, std::ostream& out, std::ostream& err,
+                   bool err_terminal) {
+  const Json settings = multistart_settings(problem, mk, options);
+  ResultsWriter writer(options.results, settings);
+  if (writer.existing().discarded_partial_line)
+    err << "multistart: " << options.results
+        << ": discarded its last line, cut short by an interrupted write\n";
+
+  std::set<std::uint64_t> wanted;
+  for (long i = 0; i < options.runs; ++i)
+    wanted.insert(problem.seed + static_cast<std::uint64_t>(i));
+  std::vector<RunRecord> records;  // the batch's runs: those found in the file, then the new ones
+  for (const RunRecord& r : writer.existing().records)
+    if (wanted.erase(r.seed)) records.push_back(r);
+  const std::vector<std::uint64_t> seeds(wanted.begin(), wanted.end());
+  const long already = static_cast<long>(records.size());
+  if (already > 0)
+    err << "multistart: " << already << " of the " << options.runs << " runs are in "
+        << options.results << " already; running the other " << seeds.size() << "\n";
+
+  const std::string method = settings["method"];
+  const std::string cost = settings["cost"];
+  Progress progress(err, err_terminal, options.runs, already);
+  auto keep = [&](const RunRecord& r) {
+    writer.append(r);
+    records.push_back(r);
+    progress.finished(!r.succeeded());
+  };
+  PoolCallbacks callbacks;
+  callbacks.job = [&](std::uint64_t seed) {
+    return run_one(problem, seed, mk, options.dense_samples);
+  };
+  callbacks.on_reply = [&](std::uint64_t, const std::string& line) {
+    keep(parse_csv_row(line, "(a worker's reply)", 0));
+  };
+  callbacks.on_crash = [&](std::uint64_t seed, const std::string& what) {
+    RunRecord r;
+    r.seed = seed;
+    r.method = method;
+    r.cost_function = cost;
+    r.status = "crashed: " + what;
+    keep(r);
+  };
+  callbacks.on_tick = [&] { progress.tick(); };
+
+  out.flush();
+  err.flush();
+  int signal = 0;
+  try {
+    signal = run_worker_pool(seeds, options.jobs, callbacks);
+  } catch (...) {
+    writer.remove_if_new_and_empty();
+    throw;
+  }
+  if (signal != 0) {
+    progress.done("interrupted (" + std::string(strsignal(signal)) +
+                  "): " + std::to_string(records.size()) + " of " + std::to_string(options.runs) +
+                  " runs are in " + options.results + "; run the same command to resume");
+    return 128 + signal;
+  }
+  progress.done("all " + std::to_string(options.runs) + " runs are in " + options.results +
+                "; summary in " + summary_base(options.results) + ".summary.md and .json");
+  write_summary(records, options.resolution, settings, options.results, out);
+  return 0;
+}
+
+int summarise_results_file(const std::string& results, double resolution,
+                           const std::optional<Json>& expected, std::ostream& out) {
+  const ResultsContent content = read_results(results);
+  if (expected) check_settings(content.settings, *expected, results);
+  write_summary(content.records, resolution, content.settings, results, out);
+  return 0;
+}
+
+}  // namespace safemotion::multistart

@@ -1,0 +1,51 @@
+// `safeplan multistart` (design notes section 8, docs/MULTISTART.md): N solves of one problem
+// from seeded random initial guesses, on J worker processes (worker_pool.hpp), each finished
+// run appended to the results CSV at once (results_file.hpp), then the repeatability summary
+// (summary.hpp) printed and written beside the CSV.
+//
+// Seeds: run i (0 <= i < N) uses the problem's seed + i (the problem file's `seed`, or --seed).
+// A seed already in the CSV is not run again, so the same command resumes an interrupted batch;
+// a larger N extends it.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "runtime/model_kernels.hpp"
+#include "runtime/problem.hpp"
+
+namespace safemotion::multistart {
+
+struct MultistartOptions {
+  std::string problem_file;  // as given, for the record
+  long runs = 0;
+  int jobs = 1;
+  std::string results;       // the CSV
+  double resolution = 1e-3;  // relative, for the clusters
+  int dense_samples = 100000;
+};
+
+/// What a results file records and a resume must match: the problem (without its seed), the
+/// model's hash, method, cost, discretisation, solver settings and dense samples; and, not
+/// compared, the problem file's name.
+nlohmann::ordered_json multistart_settings(const Problem& problem, const ModelWithKernels& mk,
+                                           const MultistartOptions& options);
+
+/// Runs the batch; progress on ERR (a bar when ERR_TERMINAL), the summary on OUT. Returns 0 when
+/// every run is in the CSV, 128 + the signal when interrupted (what it finished is kept).
+int run_multistart(const Problem& problem, const ModelWithKernels& mk,
+                   const MultistartOptions& options, std::ostream& out, std::ostream& err,
+                   bool err_terminal);
+
+/// `--summary-only`: summarises every run in RESULTS (after checking its settings against
+/// EXPECTED when given), prints the summary on OUT and writes it beside RESULTS.
+int summarise_results_file(const std::string& results, double resolution,
+                           const std::optional<nlohmann::ordered_json>& expected,
+                           std::ostream& out);
+
+/// RESULTS without a ".csv" ending: the summary goes to BASE.summary.md and BASE.summary.json.
+std::string summary_base(const std::string& results);
+
+}  // namespace safemotion::multistart

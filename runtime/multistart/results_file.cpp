@@ -1,0 +1,183 @@
+#include "runtime/multistart/results_file.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <set>
+
+#include "frontend/errors.hpp"
+#include "runtime/multistart/atomic_write.hpp"
+
+namespace safemotion::multistart {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const std::string kHint = "results files are written by safeplan multistart; choose another -o";
+
+[[noreturn]] void fail_io(const std::string& path, const std::string& what) {
+  throw UserError(describe(path, "(file)", "a readable and writable results file",
+                           what + ": " + std::strerror(errno)));
+}
+
+std::string read_all(int fd, const std::string& path) {
+  std::string text;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) fail_io(path, "cannot read it");
+    if (got == 0) return text;
+    text.append(buf, static_cast<std::size_t>(got));
+  }
+}
+
+ResultsContent parse_results(const std::string& text, const std::string& path) {
+  ResultsContent c;
+  const std::string prefix = std::string("# ") + kResultsFormat + " ";
+  std::set<std::uint64_t> seeds;
+  std::size_t at = 0;
+  for (long line_number = 1;; ++line_number) {
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) {
+      c.discarded_partial_line = at < text.size();
+      if (line_number <= 2)
+        throw UserError(describe(path, "line " + std::to_string(line_number),
+                                 "the settings line and the column header of a results file",
+                                 "the end of the file", kHint));
+      return c;
+    }
+    const std::string line = text.substr(at, end - at);
+    at = end + 1;
+    c.complete_bytes = at;
+    if (line_number == 1) {
+      if (line.compare(0, prefix.size(), prefix) != 0)
+        throw UserError(describe(path, "line 1", "'" + prefix + "{settings}'",
+                                 "'" + line.substr(0, 60) + "'", kHint));
+      c.settings = Json::parse(line.substr(prefix.size()), nullptr, false);
+      if (!c.settings.is_object())
+        throw UserError(describe(path, "line 1",
+                                 "the settings as a JSON object after '" + prefix + "'",
+                                 "'" + line.substr(prefix.size(), 60) + "'", kHint));
+    } else if (line_number == 2) {
+      if (line != csv_header())
+        throw UserError(
+            describe(path, "line 2", "the column header '" + csv_header() + "'", "'" + line + "'",
+                     "the file was written by another version of safeplan; choose another -o"));
+    } else if (!line.empty() && line[0] != '#') {
+      RunRecord r = parse_csv_row(line, path, line_number);
+      if (!seeds.insert(r.seed).second)
+        throw UserError(describe(path, "line " + std::to_string(line_number), "each seed once",
+                                 "seed " + std::to_string(r.seed) + " again",
+                                 "remove one of its lines"));
+      c.records.push_back(std::move(r));
+    }
+  }
+}
+
+// Settings as "a.b.c" -> compact JSON, for naming what differs.
+void flatten(const Json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
+  if (j.is_object() && !j.empty()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+  } else {
+    out[prefix] = j.dump();
+  }
+}
+
+}  // namespace
+
+ResultsContent read_results(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail_io(path, "cannot open it");
+  std::string text;
+  try {
+    text = read_all(fd, path);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  return parse_results(text, path);
+}
+
+void check_settings(const Json& found, const Json& wanted, const std::string& path) {
+  std::map<std::string, std::string> a, b;
+  flatten(found, "", a);
+  flatten(wanted, "", b);
+  a.erase("problem_file");  // the same problem may be named by another path
+  b.erase("problem_file");
+  std::string differences;
+  for (const auto& [key, value] : b) {
+    const auto it = a.find(key);
+    const std::string file_value = it == a.end() ? "(absent)" : it->second;
+    if (file_value != value)
+      differences += (differences.empty() ? "" : "; ") + key + " " + file_value + " in the file, " +
+                     value + " now";
+  }
+  for (const auto& [key, value] : a)
+    if (!b.count(key))
+      differences +=
+          (differences.empty() ? "" : "; ") + key + " " + value + " in the file, (absent) now";
+  if (!differences.empty())
+    throw UserError(describe(
+        path, "settings (line 1)", "the settings of this command, to resume the runs it holds",
+        differences, "give the flags the file was made with, or choose another -o"));
+}
+
+ResultsWriter::ResultsWriter(const std::string& path, const Json& settings) : path_(path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno != ENOENT) fail_io(path, "cannot inspect it");
+    write_file_atomically(path, std::string("# ") + kResultsFormat + " " + settings.dump() + "\n" +
+                                    csv_header() + "\n");
+    created_ = true;
+  }
+  fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0) fail_io(path, "cannot open it");
+  try {
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+      throw UserError(describe(path, "(file)", "a results file no other process is writing",
+                               "one locked by another safeplan multistart",
+                               "wait for it to finish, or choose another -o"));
+    existing_ = parse_results(read_all(fd_, path), path);
+    check_settings(existing_.settings, settings, path);
+    if (existing_.discarded_partial_line &&
+        ::ftruncate(fd_, static_cast<off_t>(existing_.complete_bytes)) != 0)
+      fail_io(path, "cannot cut off its partial last line");
+  } catch (...) {
+    ::close(fd_);
+    fd_ = -1;
+    throw;
+  }
+}
+
+ResultsWriter::~ResultsWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void ResultsWriter::append(const RunRecord& record) {
+  const std::string line = csv_row(record) + "\n";
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t wrote = ::write(fd_, line.data() + done, line.size() - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote < 0) fail_io(path_, "cannot append a run");
+    done += static_cast<std::size_t>(wrote);
+  }
+  ++appended_;
+}
+
+void ResultsWriter::remove_if_new_and_empty() {
+  if (!created_ || appended_ > 0 || fd_ < 0) return;
+  ::unlink(path_.c_str());
+  ::close(fd_);
+  fd_ = -1;
+}
+
+}  // namespace safemotion::multistart

@@ -1,0 +1,65 @@
+// The multi-start results CSV (docs/MULTISTART.md): streamed one complete line per finished run,
+// so that an interrupted batch keeps what it finished and the same command resumes it.
+//
+//   # safemotion-multistart/1 {"method":"safe","cost":"time",...}   <- the settings, JSON
+//   seed,method,cost_function,status,...                           <- run_record.hpp's columns
+//   1,safe,time,solved,...                                          <- one line per run
+//
+// Lines starting with '#' are comments for CSV readers (pandas: comment='#'). A last line
+// without its newline is what an interrupted write leaves: it is discarded (and cut off before
+// the file is appended to). Anything else malformed is a user error naming the line.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "runtime/multistart/run_record.hpp"
+
+namespace safemotion::multistart {
+
+inline constexpr const char* kResultsFormat = "safemotion-multistart/1";
+
+struct ResultsContent {
+  nlohmann::ordered_json settings;  // from the first line
+  std::vector<RunRecord> records;   // in file order; no seed twice
+  std::size_t complete_bytes = 0;   // up to the end of the last complete line
+  bool discarded_partial_line = false;
+};
+
+/// Reads a results file; throws UserError naming PATH when it is not one or is malformed.
+ResultsContent read_results(const std::string& path);
+
+/// Throws UserError (exit 2) naming PATH and every setting that differs between the file's
+/// settings FOUND and the command's WANTED; "problem_file" is not compared (the same problem may
+/// be named by another path: its content is).
+void check_settings(const nlohmann::ordered_json& found, const nlohmann::ordered_json& wanted,
+                    const std::string& path);
+
+/// A results file open for appending, locked against a second multistart on the same file.
+class ResultsWriter {
+ public:
+  /// Creates PATH with the header for SETTINGS when it does not exist; otherwise reads it,
+  /// checks its settings against SETTINGS and cuts off a partial last line.
+  ResultsWriter(const std::string& path, const nlohmann::ordered_json& settings);
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
+
+  /// What the file held when it was opened (empty for a new file).
+  const ResultsContent& existing() const { return existing_; }
+  /// Appends RECORD as one complete line, written with one write() (no user-space buffer).
+  void append(const RunRecord& record);
+  /// Removes the file again when this writer created it and nothing was appended (an input
+  /// error found by the first run leaves no results file behind).
+  void remove_if_new_and_empty();
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  bool created_ = false;
+  long appended_ = 0;
+  ResultsContent existing_;
+};
+
+}  // namespace safemotion::multistart

@@ -1,0 +1,272 @@
+#include "runtime/multistart/worker_pool.hpp"
+
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <optional>
+
+#include "frontend/errors.hpp"
+
+namespace safemotion::multistart {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+void remember_signal(int signal) { g_signal = signal; }
+
+const int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+// For the pool's lifetime: SIGINT, SIGTERM and SIGHUP only set g_signal (without SA_RESTART, so
+// poll returns), and SIGPIPE is ignored (a worker that died shows as EPIPE, not as our death).
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = remember_signal;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &sa, &old_[i]);
+    sa.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &sa, &old_[3]);
+  }
+  ~SignalGuard() {
+    for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &old_[i], nullptr);
+    sigaction(SIGPIPE, &old_[3], nullptr);
+  }
+
+ private:
+  struct sigaction old_[4];
+};
+
+bool write_exact(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool read_exact(int fd, void* data, std::size_t size) {
+  char* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::read(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// A reply: kind 'R' (the job's result), 'U' (a UserError's message) or 'I' (an internal error's).
+bool write_frame(int fd, char kind, const std::string& payload) {
+  std::string frame(5, kind);
+  const std::uint32_t size = static_cast<std::uint32_t>(payload.size());
+  std::memcpy(&frame[1], &size, 4);
+  return write_exact(fd, (frame + payload).data(), frame.size() + payload.size());
+}
+
+bool read_frame(int fd, char& kind, std::string& payload) {
+  char head[5];
+  if (!read_exact(fd, head, 5)) return false;
+  kind = head[0];
+  std::uint32_t size = 0;
+  std::memcpy(&size, head + 1, 4);
+  payload.assign(size, '\0');
+  return read_exact(fd, payload.data(), size);
+}
+
+[[noreturn]] void worker_main(int seed_fd, int reply_fd, pid_t parent, const PoolCallbacks& cb) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(0);
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGHUP, SIG_DFL);
+  std::signal(SIGPIPE, SIG_DFL);
+  for (;;) {
+    std::uint64_t seed = 0;
+    if (!read_exact(seed_fd, &seed, sizeof seed)) ::_exit(0);
+    char kind = 'R';
+    std::string payload;
+    try {
+      payload = cb.job(seed);
+    } catch (const UserError& e) {
+      kind = 'U';
+      payload = e.what();
+    } catch (const std::exception& e) {
+      kind = 'I';
+      payload = e.what();
+    } catch (...) {
+      kind = 'I';
+      payload = "a worker's job threw something that is not an exception";
+    }
+    if (!write_frame(reply_fd, kind, payload)) ::_exit(1);
+  }
+}
+
+std::string describe_status(int status) {
+  if (WIFSIGNALED(status))
+    return "signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
+  return "status " + std::to_string(status);
+}
+
+// A signal someone sent from outside (the worker's run is not at fault): retried once.
+bool killed_from_outside(int status) {
+  if (!WIFSIGNALED(status)) return false;
+  const int s = WTERMSIG(status);
+  return s == SIGKILL || s == SIGTERM || s == SIGHUP || s == SIGINT;
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int seed_fd = -1;                   // the parent writes seeds here
+  int reply_fd = -1;                  // and reads replies here
+  std::optional<std::uint64_t> seed;  // the seed it is running
+};
+
+class Pool {
+ public:
+  Pool(const std::vector<std::uint64_t>& seeds, int workers, const PoolCallbacks& cb)
+      : pending_(seeds.begin(), seeds.end()), workers_(workers), cb_(cb) {}
+  ~Pool() {
+    for (Worker& w : workers_) stop(w, SIGKILL);
+  }
+
+  int run() {
+    for (Worker& w : workers_) give(w);
+    for (;;) {
+      if (g_signal) return g_signal;
+      std::vector<pollfd> fds;
+      std::vector<Worker*> owners;
+      for (Worker& w : workers_)
+        if (w.seed) {
+          fds.push_back({w.reply_fd, POLLIN, 0});
+          owners.push_back(&w);
+        }
+      if (fds.empty()) return 0;
+      const int ready = ::poll(fds.data(), fds.size(), 250);
+      if (ready < 0 && errno != EINTR)
+        throw InternalError(std::string("multistart: poll failed: ") + std::strerror(errno));
+      for (std::size_t i = 0; ready > 0 && i < fds.size(); ++i)
+        if (fds[i].revents != 0) collect(*owners[i]);
+      cb_.on_tick();
+    }
+  }
+
+ private:
+  void spawn(Worker& w) {
+    int seeds[2], replies[2];
+    if (::pipe(seeds) != 0) throw_system("cannot create a pipe");
+    if (::pipe(replies) != 0) {
+      ::close(seeds[0]);
+      ::close(seeds[1]);
+      throw_system("cannot create a pipe");
+    }
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      for (int fd : {seeds[0], seeds[1], replies[0], replies[1]}) ::close(fd);
+      throw_system("cannot start a worker process");
+    }
+    if (pid == 0) {
+      // Only its own two ends: another worker holding a seed pipe would hide its EOF.
+      for (const Worker& other : workers_)
+        for (int fd : {other.seed_fd, other.reply_fd})
+          if (fd >= 0) ::close(fd);
+      ::close(seeds[1]);
+      ::close(replies[0]);
+      worker_main(seeds[0], replies[1], parent, cb_);
+    }
+    ::close(seeds[0]);
+    ::close(replies[1]);
+    w.pid = pid;
+    w.seed_fd = seeds[1];
+    w.reply_fd = replies[0];
+  }
+
+  [[noreturn]] static void throw_system(const std::string& what) {
+    throw UserError("safeplan multistart: " + what + ": " + std::strerror(errno));
+  }
+
+  // Closes W's pipes, sends SIGNAL (0: none, it leaves on EOF) and reaps it; its wait status.
+  static int stop(Worker& w, int signal) {
+    for (int* fd : {&w.seed_fd, &w.reply_fd})
+      if (*fd >= 0) {
+        ::close(*fd);
+        *fd = -1;
+      }
+    int status = 0;
+    if (w.pid > 0) {
+      if (signal) ::kill(w.pid, signal);
+      while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+    w.pid = -1;
+    w.seed.reset();
+    return status;
+  }
+
+  // Hands W the next seed, replacing it if it is gone; with none left, lets it leave.
+  void give(Worker& w) {
+    for (int attempt = 0; !pending_.empty(); ++attempt) {
+      if (attempt == 3) throw InternalError("multistart: worker processes die before any job");
+      if (w.pid < 0) spawn(w);
+      const std::uint64_t seed = pending_.front();
+      if (write_exact(w.seed_fd, &seed, sizeof seed)) {
+        pending_.pop_front();
+        w.seed = seed;
+        return;
+      }
+      stop(w, SIGKILL);
+    }
+    stop(w, 0);
+  }
+
+  void collect(Worker& w) {
+    const std::uint64_t seed = *w.seed;
+    char kind = 0;
+    std::string payload;
+    if (read_frame(w.reply_fd, kind, payload)) {
+      w.seed.reset();
+      if (kind == 'U') throw UserError(payload);
+      if (kind != 'R') throw InternalError(payload);
+      cb_.on_reply(seed, payload);
+    } else {
+      const int status = stop(w, 0);
+      if (g_signal) return;
+      if (killed_from_outside(status) && retried_[seed]++ == 0)
+        pending_.push_front(seed);
+      else
+        cb_.on_crash(seed, describe_status(status));
+    }
+    give(w);
+  }
+
+  std::deque<std::uint64_t> pending_;
+  std::vector<Worker> workers_;
+  const PoolCallbacks& cb_;
+  std::map<std::uint64_t, int> retried_;
+};
+
+}  // namespace
+
+int run_worker_pool(const std::vector<std::uint64_t>& seeds, int workers,
+                    const PoolCallbacks& callbacks) {
+  if (seeds.empty()) return 0;
+  const SignalGuard signals;
+  Pool pool(seeds, std::max(1, std::min<int>(workers, static_cast<int>(seeds.size()))), callbacks);
+  return pool.run();
+}
+
+}  // namespace safemotion::multistart

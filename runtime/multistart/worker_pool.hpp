@@ -1,0 +1,39 @@
+// Running one job per seed in separate worker processes (Debian's MUMPS, inside Ipopt, is not
+// thread-safe, so each solve gets a process of its own).
+//
+// The parent forks the workers and never runs a job itself, so it never creates an Ipopt object
+// and may fork again at any time (a worker that dies is replaced). Each worker has two pipes: the
+// parent writes it one seed (8 bytes) at a time; the worker runs the job and writes back one
+// framed reply (kind byte, 4-byte length, payload); a closed seed pipe tells it to leave. Workers
+// leave with _exit (no atexit handlers, no LeakSanitizer pass on the copied heap), die with the
+// parent (PR_SET_PDEATHSIG) and ignore SIGINT: Ctrl-C reaches the parent, which kills and reaps
+// them all before it returns.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace safemotion::multistart {
+
+struct PoolCallbacks {
+  /// Runs in a worker: the reply for SEED. A UserError or any other exception it throws ends the
+  /// whole pool, rethrown in the parent as UserError or InternalError with its message.
+  std::function<std::string(std::uint64_t seed)> job;
+  /// Runs in the parent, for each reply in the order they arrive.
+  std::function<void(std::uint64_t seed, const std::string& reply)> on_reply;
+  /// Runs in the parent when a worker died while running SEED (WHAT: "signal 11 (Segmentation
+  /// fault)", "exit status 1"); the seed is not retried.
+  std::function<void(std::uint64_t seed, const std::string& what)> on_crash;
+  /// Runs in the parent after each reply and about four times a second.
+  std::function<void()> on_tick;
+};
+
+/// Runs the job for every seed of SEEDS (in this order) on WORKERS processes. Returns 0 when all
+/// are done, or the number of the signal (SIGINT, SIGTERM, SIGHUP) that interrupted it; either
+/// way no worker is left running.
+int run_worker_pool(const std::vector<std::uint64_t>& seeds, int workers,
+                    const PoolCallbacks& callbacks);
+
+}  // namespace safemotion::multistart

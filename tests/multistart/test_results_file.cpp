@@ -1,0 +1,171 @@
+// The results CSV: rows round-trip, a cut last line is discarded, anything else malformed is a
+// user error naming the line, and settings that differ are named.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "frontend/errors.hpp"
+#include "runtime/multistart/results_file.hpp"
+#include "temp_dir.hpp"
+
+namespace safemotion::multistart {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+RunRecord sample_record(std::uint64_t seed) {
+  RunRecord r;
+  r.seed = seed;
+  r.method = "classical";
+  r.cost_function = "energy";
+  r.status = "solved";
+  r.solver_converged = true;
+  r.cost = 5.9512345678901234 + 1e-3 * static_cast<double>(seed);
+  r.iterations = 42;
+  r.solve_seconds = 0.125;
+  r.run_seconds = 0.25;
+  r.certified = false;
+  r.worst_violation = 1.0 / 3.0;
+  r.worst_constraint = "torque_max[l_knee]";
+  return r;
+}
+
+void expect_same(const RunRecord& a, const RunRecord& b) {
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.method, b.method);
+  EXPECT_EQ(a.cost_function, b.cost_function);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.converged(), b.converged());
+  EXPECT_EQ(a.cost, b.cost);  // bit for bit
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.solve_seconds, b.solve_seconds);
+  EXPECT_EQ(a.run_seconds, b.run_seconds);
+  EXPECT_EQ(a.certified, b.certified);
+  EXPECT_EQ(a.worst_violation, b.worst_violation);
+  EXPECT_EQ(a.worst_constraint, b.worst_constraint);
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string header(const Json& settings) {
+  return std::string("# ") + kResultsFormat + " " + settings.dump() + "\n" + csv_header() + "\n";
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "(no UserError)";
+}
+
+TEST(ResultsFile, RowsRoundTripExactly) {
+  RunRecord r = sample_record(7);
+  expect_same(parse_csv_row(csv_row(r), "x", 1), r);
+  r.status = "failed: \"odd\", with a comma";  // quoted, quotes doubled
+  r.solver_converged = false;
+  r.cost.reset();
+  r.worst_violation.reset();
+  r.worst_constraint.clear();
+  const std::string line = csv_row(r);
+  EXPECT_NE(line.find("\"failed: \"\"odd\"\", with a comma\""), std::string::npos) << line;
+  expect_same(parse_csv_row(line, "x", 1), r);
+  // A line break in a message would split the run over two lines: it becomes a space.
+  r.status = "failed: restoration\nfailed";
+  const std::string one_line = csv_row(r);
+  EXPECT_EQ(one_line.find('\n'), std::string::npos) << one_line;
+  EXPECT_EQ(parse_csv_row(one_line, "x", 1).status, "failed: restoration failed");
+}
+
+TEST(ResultsFile, MalformedRowsNameTheLineAndColumn) {
+  const std::string good = csv_row(sample_record(1));
+  EXPECT_NE(error_of([&] { parse_csv_row("1,safe,time", "r.csv", 9); }).find("r.csv: line 9"),
+            std::string::npos);
+  std::string bad = good;
+  bad.replace(0, 1, "x");
+  EXPECT_NE(error_of([&] { parse_csv_row(bad, "r.csv", 4); }).find("column seed"),
+            std::string::npos);
+  bad = good;
+  bad.replace(bad.find("classical"), 9, "clever");
+  EXPECT_NE(error_of([&] { parse_csv_row(bad, "r.csv", 4); }).find("column method"),
+            std::string::npos);
+}
+
+TEST(ResultsFile, WriterCreatesAppendsAndResumes) {
+  const TempDir dir;
+  const std::string path = dir.path + "/r.csv";
+  const Json settings = {{"method", "classical"}, {"cost", "energy"}, {"problem_file", "a.yaml"}};
+  {
+    ResultsWriter w(path, settings);
+    EXPECT_TRUE(w.existing().records.empty());
+    w.append(sample_record(1));
+    w.append(sample_record(2));
+  }
+  EXPECT_EQ(file_text(path),
+            header(settings) + csv_row(sample_record(1)) + "\n" + csv_row(sample_record(2)) + "\n");
+  // Another name for the same problem file is not a difference.
+  Json renamed = settings;
+  renamed["problem_file"] = "./a.yaml";
+  ResultsWriter w(path, renamed);
+  ASSERT_EQ(w.existing().records.size(), 2u);
+  expect_same(w.existing().records[1], sample_record(2));
+}
+
+TEST(ResultsFile, APartialLastLineIsDiscardedAndCutOff) {
+  const TempDir dir;
+  const std::string path = dir.path + "/r.csv";
+  const Json settings = {{"method", "safe"}};
+  const std::string kept = header(settings) + csv_row(sample_record(1)) + "\n";
+  write_text(path, kept + csv_row(sample_record(2)).substr(0, 17));
+  const ResultsContent c = read_results(path);
+  EXPECT_TRUE(c.discarded_partial_line);
+  ASSERT_EQ(c.records.size(), 1u);
+  {
+    ResultsWriter w(path, settings);
+    EXPECT_EQ(file_text(path), kept);  // cut before anything is appended
+    w.append(sample_record(3));
+  }
+  EXPECT_EQ(file_text(path), kept + csv_row(sample_record(3)) + "\n");
+}
+
+TEST(ResultsFile, RejectsFilesThatAreNotResults) {
+  const TempDir dir;
+  const std::string path = dir.path + "/r.csv";
+  write_text(path, "{\"format\": \"safemotion-trajectory/1\"}\n");
+  EXPECT_NE(error_of([&] { read_results(path); }).find("line 1"), std::string::npos);
+  write_text(path, "");
+  EXPECT_NE(error_of([&] { ResultsWriter w(path, Json::object()); }).find("line 1"),
+            std::string::npos);
+  EXPECT_EQ(file_text(path), "");  // never overwritten
+  const Json settings = {{"method", "safe"}};
+  write_text(
+      path, header(settings) + csv_row(sample_record(1)) + "\n" + csv_row(sample_record(1)) + "\n");
+  EXPECT_NE(error_of([&] { read_results(path); }).find("line 4: expected each seed once"),
+            std::string::npos);
+  write_text(path, header(settings) + "1,2,3\n" + csv_row(sample_record(2)) + "\n");
+  EXPECT_NE(error_of([&] { read_results(path); }).find("line 3"), std::string::npos);
+}
+
+TEST(ResultsFile, DifferentSettingsAreNamed) {
+  const Json found = {{"method", "safe"}, {"discretisation", {{"splits", 128}, {"grid", 15}}}};
+  const Json wanted = {{"method", "classical"}, {"discretisation", {{"splits", 64}, {"grid", 15}}}};
+  const std::string e = error_of([&] { check_settings(found, wanted, "r.csv"); });
+  EXPECT_NE(e.find("r.csv: settings"), std::string::npos) << e;
+  EXPECT_NE(e.find("method \"safe\" in the file, \"classical\" now"), std::string::npos) << e;
+  EXPECT_NE(e.find("discretisation.splits 128 in the file, 64 now"), std::string::npos) << e;
+  EXPECT_EQ(e.find("grid"), std::string::npos) << e;
+  EXPECT_EQ(error_of([&] { check_settings(found, found, "r.csv"); }), "(no UserError)");
+}
+
+}  // namespace
+}  // namespace safemotion::multistart

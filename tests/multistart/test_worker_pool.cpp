@@ -1,0 +1,161 @@
+// The worker processes: every seed answered once, jobs really run in other processes, a worker
+// that dies is reported and replaced (one killed from outside is retried once), an input error
+// ends the pool, and a signal stops it with no worker left behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+
+#include "frontend/errors.hpp"
+#include "runtime/multistart/worker_pool.hpp"
+#include "temp_dir.hpp"
+
+namespace safemotion::multistart {
+namespace {
+
+std::vector<std::uint64_t> seeds(std::uint64_t first, int count) {
+  std::vector<std::uint64_t> s(static_cast<std::size_t>(count));
+  std::iota(s.begin(), s.end(), first);
+  return s;
+}
+
+// No child process of this test is left, running or unreaped.
+void expect_no_children() {
+  errno = 0;
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);
+  EXPECT_EQ(errno, ECHILD);
+}
+
+TEST(WorkerPool, AnswersEverySeedOnceFromOtherProcesses) {
+  std::map<std::uint64_t, std::string> replies;
+  PoolCallbacks cb;
+  cb.job = [](std::uint64_t seed) {
+    return std::to_string(seed * seed) + " from " + std::to_string(::getpid());
+  };
+  cb.on_reply = [&](std::uint64_t seed, const std::string& reply) {
+    EXPECT_TRUE(replies.emplace(seed, reply).second) << "seed " << seed << " twice";
+  };
+  cb.on_crash = [](std::uint64_t seed, const std::string& what) {
+    ADD_FAILURE() << "seed " << seed << ": " << what;
+  };
+  cb.on_tick = [] {};
+  EXPECT_EQ(run_worker_pool(seeds(10, 9), 2, cb), 0);
+  ASSERT_EQ(replies.size(), 9u);
+  const std::string self = " from " + std::to_string(::getpid());
+  for (const auto& [seed, reply] : replies) {
+    EXPECT_EQ(reply.substr(0, reply.find(' ')), std::to_string(seed * seed));
+    EXPECT_EQ(reply.find(self), std::string::npos) << "ran in the parent";
+  }
+  expect_no_children();
+}
+
+TEST(WorkerPool, AWorkerThatDiesIsReportedAndReplaced) {
+  std::vector<std::uint64_t> answered;
+  std::map<std::uint64_t, std::string> crashed;
+  PoolCallbacks cb;
+  cb.job = [](std::uint64_t seed) -> std::string {
+    if (seed == 3) ::_exit(7);
+    return "ok";
+  };
+  cb.on_reply = [&](std::uint64_t seed, const std::string&) { answered.push_back(seed); };
+  cb.on_crash = [&](std::uint64_t seed, const std::string& what) { crashed[seed] = what; };
+  cb.on_tick = [] {};
+  EXPECT_EQ(run_worker_pool(seeds(1, 6), 2, cb), 0);
+  EXPECT_EQ(answered.size(), 5u);
+  ASSERT_EQ(crashed.size(), 1u);
+  EXPECT_EQ(crashed[3], "exit status 7");
+  expect_no_children();
+}
+
+TEST(WorkerPool, AWorkerKilledFromOutsideIsRetriedOnce) {
+  // Seed 2 is killed (as by the OOM killer or `kill -9`) the first time it runs, seed 4 every
+  // time: 2 is answered by a fresh worker, 4 is reported after its one retry.
+  const TempDir dir;
+  const std::string marker = dir.path + "/seed2-ran";
+  std::map<std::uint64_t, int> answered;
+  std::map<std::uint64_t, std::string> crashed;
+  PoolCallbacks cb;
+  cb.job = [&](std::uint64_t seed) -> std::string {
+    if (seed == 4) ::raise(SIGKILL);
+    if (seed == 2 && !std::ifstream(marker).good()) {
+      std::ofstream(marker) << "1";
+      ::raise(SIGKILL);
+    }
+    return "ok";
+  };
+  cb.on_reply = [&](std::uint64_t seed, const std::string&) { ++answered[seed]; };
+  cb.on_crash = [&](std::uint64_t seed, const std::string& what) { crashed[seed] = what; };
+  cb.on_tick = [] {};
+  EXPECT_EQ(run_worker_pool(seeds(1, 5), 2, cb), 0);
+  EXPECT_EQ(answered, (std::map<std::uint64_t, int>{{1, 1}, {2, 1}, {3, 1}, {5, 1}}));
+  ASSERT_EQ(crashed.size(), 1u);
+  EXPECT_EQ(crashed[4].rfind("signal 9", 0), 0u) << crashed[4];
+  expect_no_children();
+}
+
+TEST(WorkerPool, AUserErrorInAJobEndsThePool) {
+  PoolCallbacks cb;
+  cb.job = [](std::uint64_t seed) -> std::string {
+    if (seed == 2) throw UserError("problem.yaml: zmp.y: expected nothing, got a range");
+    return "ok";
+  };
+  cb.on_reply = [](std::uint64_t, const std::string&) {};
+  cb.on_crash = [](std::uint64_t, const std::string&) {};
+  cb.on_tick = [] {};
+  try {
+    run_worker_pool(seeds(1, 4), 2, cb);
+    ADD_FAILURE() << "no UserError";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "problem.yaml: zmp.y: expected nothing, got a range");
+  }
+  expect_no_children();
+}
+
+TEST(WorkerPool, AnotherExceptionInAJobIsAnInternalError) {
+  PoolCallbacks cb;
+  cb.job = [](std::uint64_t seed) -> std::string {
+    if (seed == 3) throw std::runtime_error("bad_alloc in seed 3");
+    return "ok";
+  };
+  cb.on_reply = [](std::uint64_t, const std::string&) {};
+  cb.on_crash = [](std::uint64_t, const std::string&) {};
+  cb.on_tick = [] {};
+  try {
+    run_worker_pool(seeds(1, 4), 2, cb);
+    ADD_FAILURE() << "no InternalError";
+  } catch (const InternalError& e) {
+    EXPECT_STREQ(e.what(), "bad_alloc in seed 3");
+  }
+  expect_no_children();
+}
+
+TEST(WorkerPool, ASignalStopsItAndKillsTheWorkers) {
+  int replies = 0;
+  PoolCallbacks cb;
+  cb.job = [](std::uint64_t seed) {
+    if (seed > 1) std::this_thread::sleep_for(std::chrono::seconds(60));
+    return std::string("ok");
+  };
+  cb.on_reply = [&](std::uint64_t, const std::string&) {
+    ++replies;
+    ::kill(::getpid(), SIGINT);  // as Ctrl-C does; the workers ignore it
+  };
+  cb.on_crash = [](std::uint64_t seed, const std::string& what) {
+    ADD_FAILURE() << "seed " << seed << ": " << what;
+  };
+  cb.on_tick = [] {};
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(run_worker_pool(seeds(1, 8), 2, cb), SIGINT);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_EQ(replies, 1);
+  expect_no_children();
+}
+
+}  // namespace
+}  // namespace safemotion::multistart
