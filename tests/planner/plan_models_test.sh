@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The shipped example problems beyond the sagittal walking chain, through `safeplan plan`:
+#   - models/test/arm3d_reach.yaml, a fixed-base 3-D arm, with ARM_PLANNER (the arm's
+#     ahead-of-time planner, tests/aot: compiling its kernels just in time takes over a minute):
+#     the safe time-minimum plan is certified and `safeplan verify` agrees;
+#   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D leg chain with both ZMP bounds: the file
+#     is valid against the model and the solver starts (one iteration: exit 1, max_iterations);
+#     the full solve takes ~700 iterations, too long for CI (docs/RESULTS.md has its figures).
+#   plan_models_test.sh SAFEPLAN ARM_PLANNER SOURCE_DIR
+set -u
+safeplan=$1
+arm_planner=$2
+src=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+status=0
+
+if ! "$arm_planner" plan "$src/models/test/arm3d_reach.yaml" -o "$work/reach.json" >"$work/out" 2>&1; then
+  echo "FAIL: arm3d_reach did not plan"; cat "$work/out"; status=1
+elif ! grep -q "certified   yes" "$work/out"; then
+  echo "FAIL: arm3d_reach is not certified"; cat "$work/out"; status=1
+elif ! "$safeplan" verify "$work/reach.json" >"$work/verify.json"; then
+  echo "FAIL: safeplan verify rejects arm3d_reach's plan"; cat "$work/verify.json"; status=1
+fi
+
+"$safeplan" plan "$src/models/hoap3/step5cm_3d.yaml" --max-iter 1 -o "$work/step3d.json" \
+  >"$work/out3d" 2>&1
+code=$?
+if [ "$code" -ne 1 ] || ! grep -q "max_iterations" "$work/out3d"; then
+  echo "FAIL: step5cm_3d with one iteration: exit $code, expected 1 with max_iterations"
+  cat "$work/out3d"; status=1
+fi
+[ -e "$work/step3d.json" ] && { echo "FAIL: step5cm_3d wrote a file"; status=1; }
+
+[ "$status" -eq 0 ] && echo "plan_models_test: all cases pass"
+exit "$status"
