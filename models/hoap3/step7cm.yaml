@@ -61,7 +61,7 @@ zmp:
 # Minimise the step duration (tables II and III); `energy` gives tables IV
 # and V. On this model, with the duration bounds above, the energy-minimum
 # is a near-passive swing of about 0.05 to 0.1 s with E ~ 1e-5 (N m)^2 s,
-# reached from many nearby local minima; with `duration: [1.0, 3.0]` it is
+# reached from many nearby local minima; with `--duration 1,3` it is
 # the shortest step allowed, T = 1 s (for 5 cm, E = 0.1148; docs/RESULTS.md).
 cost: time
 

@@ -1,5 +1,6 @@
 #include "runtime/commands/problem_flags.hpp"
 
+#include "frontend/errors.hpp"
 #include "runtime/kernel_set.hpp"
 #include "runtime/problem_file.hpp"
 
@@ -20,6 +21,10 @@ void ProblemFlags::add_to(CLI::App& command) {
       ->check(CLI::NonNegativeNumber);
   command.add_option("--margin", margin, "planning margin")->check(CLI::NonNegativeNumber);
   command.add_option("--max-iter", max_iterations, "Ipopt max_iter")->check(CLI::Range(1, 1 << 20));
+  command.add_option("--duration", duration, "bounds on the duration T: MIN,MAX seconds")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(CLI::PositiveNumber);
   command.add_option_function<std::uint64_t>(
       "--seed", [this](const std::uint64_t& v) { seed = v; }, "random initial guess");
 }
@@ -38,6 +43,12 @@ Problem ProblemFlags::read() const {
   if (margin >= 0) p.solver.margin = margin;
   if (max_iterations > 0) p.solver.max_iterations = max_iterations;
   if (seed) p.seed = *seed;
+  if (!duration.empty()) {
+    if (!(duration[0] <= duration[1]))
+      throw UserError("--duration: expected MIN,MAX with MIN <= MAX, got " +
+                      std::to_string(duration[0]) + "," + std::to_string(duration[1]));
+    p.duration = {duration[0], duration[1]};
+  }
   return p;
 }
 

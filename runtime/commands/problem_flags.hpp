@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "runtime/problem.hpp"
 
@@ -17,6 +18,7 @@ struct ProblemFlags {
   int grid = 0, intervals = 0, splits = 0, order = 0, max_iterations = 0;
   double tol = -1, margin = -1;
   std::optional<std::uint64_t> seed;
+  std::vector<double> duration;  // --duration MIN,MAX
 
   /// Registers PROBLEM and the override flags on COMMAND.
   void add_to(CLI::App& command);
