@@ -1,0 +1,12 @@
+# The paper's figures reproduced (`safeplan experiment zmp-history|zmp-enclosure|stick`): data
+# files, gnuplot scripts and their PNG/SVG, and an animated SVG of the motions.
+add_library(safemotion_experiments
+  experiment_files.cpp
+  zmp_history.cpp
+  zmp_enclosure.cpp
+  stick_kinematics.cpp
+  stick_figure.cpp
+  stick_animation.cpp
+  figure_commands.cpp
+)
+target_link_libraries(safemotion_experiments PUBLIC safemotion_planner)

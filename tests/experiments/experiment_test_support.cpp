@@ -1,0 +1,180 @@
+#include "experiment_test_support.hpp"
+
+#include <expat.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "runtime/model_kernels.hpp"
+#include "runtime/trajectory_file.hpp"
+
+namespace safemotion::experiments::testing {
+
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+  const char* base = std::getenv("TMPDIR");
+  std::string pattern = std::string(base && *base ? base : "/tmp") + "/experiments-test-XXXXXX";
+  path = ::mkdtemp(pattern.data()) ? pattern : std::string();
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  if (!path.empty()) fs::remove_all(path, ec);
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::vector<std::string> directory_names(const std::string& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Outcome safeplan(const std::string& scratch, const std::vector<std::string>& args,
+                 const std::string& path_variable) {
+  const std::string out = scratch + "/.stdout", err = scratch + "/.stderr";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(o, 1);
+    ::dup2(e, 2);
+    if (!path_variable.empty()) ::setenv("PATH", path_variable.c_str(), 1);
+    std::vector<char*> argv = {const_cast<char*>(SAFEPLAN_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(SAFEPLAN_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  Outcome r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = file_text(out);
+  r.err = file_text(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+std::string png_problem(const std::string& path) {
+  const std::string bytes = file_text(path);
+  static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() < 33) return path + ": " + std::to_string(bytes.size()) + " bytes, too short";
+  if (bytes.compare(0, 8, kSignature, 8) != 0) return path + ": no PNG signature";
+  if (bytes.compare(12, 4, "IHDR") != 0) return path + ": the first chunk is not IHDR";
+  auto be32 = [&](size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(bytes[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 3]));
+  };
+  if (be32(16) == 0 || be32(20) == 0) return path + ": a zero image size";
+  if (bytes.find("IEND") == std::string::npos) return path + ": no IEND chunk (truncated)";
+  return "";
+}
+
+namespace {
+
+struct SvgScan {
+  int depth = 0;
+  std::string root, root_namespace;
+  std::string element;
+  int count = 0;
+};
+
+void XMLCALL on_start(void* data, const XML_Char* name, const XML_Char** attributes) {
+  auto* scan = static_cast<SvgScan*>(data);
+  if (scan->depth++ == 0) {
+    scan->root = name;
+    for (int i = 0; attributes[i]; i += 2)
+      if (std::strcmp(attributes[i], "xmlns") == 0) scan->root_namespace = attributes[i + 1];
+  }
+  if (!scan->element.empty() && scan->element == name) ++scan->count;
+}
+
+void XMLCALL on_end(void* data, const XML_Char*) { --static_cast<SvgScan*>(data)->depth; }
+
+}  // namespace
+
+std::string svg_problem(const std::string& path, const std::string& element, int* count) {
+  const std::string text = file_text(path);
+  if (text.empty()) return path + ": empty or missing";
+  SvgScan scan;
+  scan.element = element;
+  XML_Parser parser = XML_ParserCreate(nullptr);
+  XML_SetUserData(parser, &scan);
+  XML_SetElementHandler(parser, on_start, on_end);
+  const bool ok =
+      XML_Parse(parser, text.data(), static_cast<int>(text.size()), 1) != XML_STATUS_ERROR;
+  std::string problem;
+  if (!ok)
+    problem = path + ": not XML: " + XML_ErrorString(XML_GetErrorCode(parser)) + " at line " +
+              std::to_string(XML_GetCurrentLineNumber(parser));
+  XML_ParserFree(parser);
+  if (!problem.empty()) return problem;
+  if (scan.root != "svg") return path + ": the root element is <" + scan.root + ">, not <svg>";
+  if (scan.root_namespace != "http://www.w3.org/2000/svg")
+    return path + ": the root is not in the SVG namespace (xmlns=\"" + scan.root_namespace + "\")";
+  if (count) *count = scan.count;
+  return "";
+}
+
+std::vector<Rows> data_blocks(const std::string& path) {
+  std::vector<Rows> blocks(1);
+  std::istringstream in(file_text(path));
+  int blank = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) {
+      if (++blank == 2 && !blocks.back().empty()) blocks.emplace_back();
+      continue;
+    }
+    blank = 0;
+    if (line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<double> row;
+    for (std::string f; fields >> f;) row.push_back(f == "NaN" ? std::nan("") : std::stod(f));
+    blocks.back().push_back(row);
+  }
+  if (blocks.back().empty()) blocks.pop_back();
+  return blocks;
+}
+
+std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<double>& ss) {
+  const TrajectoryDocument doc = read_trajectory_file(file);
+  const std::string dir = fs::path(file).parent_path().string();
+  const ModelWithKernels mk =
+      load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
+  const KernelSet& k = *mk.kernels;
+  std::vector<double> zmp;
+  std::vector<double> v(static_cast<size_t>(k.inputs() + k.outputs()));
+  for (double s : ss) {
+    const TrajectorySample x = doc.trajectory.sample(s);
+    std::copy(x.q.begin(), x.q.end(), v.begin());
+    std::copy(x.qd.begin(), x.qd.end(), v.begin() + k.joints);
+    std::copy(x.qdd.begin(), x.qdd.end(), v.begin() + 2 * k.joints);
+    k.values(v.data(), v.data() + k.inputs());
+    const double* wrench = v.data() + k.inputs() + k.layout.base_wrench;  // force, then moment
+    zmp.push_back(-wrench[4] / wrench[2]);
+  }
+  return zmp;
+}
+
+}  // namespace safemotion::experiments::testing

@@ -1,0 +1,52 @@
+// What the figure-experiment tests share: a scratch directory, running safeplan, reading the
+// outputs back (PNG signature, SVG parsed as XML with expat, the gnuplot data blocks), and the ZMP
+// of a trajectory evaluated independently of runtime/experiments/ (x = -n_y / f_z from the point
+// kernel's ground wrench, not its ZMP output).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace safemotion::experiments::testing {
+
+/// A fresh directory under $TMPDIR (or /tmp), removed with everything in it.
+struct TempDir {
+  std::string path;
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+struct Outcome {
+  int code = -1;  // exit code, or 128 + signal
+  std::string out, err;
+};
+
+/// Runs SAFEPLAN_BINARY with ARGS (stdout and stderr captured through files in SCRATCH);
+/// PATH_VARIABLE replaces $PATH when not empty.
+Outcome safeplan(const std::string& scratch, const std::vector<std::string>& args,
+                 const std::string& path_variable = "");
+
+std::string file_text(const std::string& path);
+void write_text(const std::string& path, const std::string& text);
+/// The names in DIR (hidden ones too), sorted.
+std::vector<std::string> directory_names(const std::string& dir);
+
+/// Empty when PATH is a PNG file (signature, then an IHDR chunk with a non-zero size), else why
+/// not.
+std::string png_problem(const std::string& path);
+/// Empty when PATH parses as XML with the root element <svg> (SVG namespace), else why not. Counts
+/// the elements named ELEMENT into *COUNT when given.
+std::string svg_problem(const std::string& path, const std::string& element = "",
+                        int* count = nullptr);
+
+/// The numeric rows of each data block of a gnuplot data file (blocks end at two blank lines;
+/// comment lines and blank lines inside a block are skipped).
+using Rows = std::vector<std::vector<double>>;
+std::vector<Rows> data_blocks(const std::string& path);
+
+/// The ZMP x of trajectory FILE at normalised times S, from the ground wrench.
+std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<double>& s);
+
+}  // namespace safemotion::experiments::testing
