@@ -1,7 +1,8 @@
 #include "experiment_test_support.hpp"
 
-#include <expat.h>
 #include <fcntl.h>
+#include <libxml/parser.h>
+#include <libxml/tree.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -93,48 +94,41 @@ std::string png_problem(const std::string& path) {
 
 namespace {
 
-struct SvgScan {
-  int depth = 0;
-  std::string root, root_namespace;
-  std::string element;
-  int count = 0;
-};
-
-void XMLCALL on_start(void* data, const XML_Char* name, const XML_Char** attributes) {
-  auto* scan = static_cast<SvgScan*>(data);
-  if (scan->depth++ == 0) {
-    scan->root = name;
-    for (int i = 0; attributes[i]; i += 2)
-      if (std::strcmp(attributes[i], "xmlns") == 0) scan->root_namespace = attributes[i + 1];
-  }
-  if (!scan->element.empty() && scan->element == name) ++scan->count;
+// The elements named NAME in the tree under NODE.
+int count_elements(const xmlNode* node, const std::string& name) {
+  int n = 0;
+  for (; node; node = node->next)
+    if (node->type == XML_ELEMENT_NODE) {
+      if (name == reinterpret_cast<const char*>(node->name)) ++n;
+      n += count_elements(node->children, name);
+    }
+  return n;
 }
-
-void XMLCALL on_end(void* data, const XML_Char*) { --static_cast<SvgScan*>(data)->depth; }
 
 }  // namespace
 
 std::string svg_problem(const std::string& path, const std::string& element, int* count) {
   const std::string text = file_text(path);
   if (text.empty()) return path + ": empty or missing";
-  SvgScan scan;
-  scan.element = element;
-  XML_Parser parser = XML_ParserCreate(nullptr);
-  XML_SetUserData(parser, &scan);
-  XML_SetElementHandler(parser, on_start, on_end);
-  const bool ok =
-      XML_Parse(parser, text.data(), static_cast<int>(text.size()), 1) != XML_STATUS_ERROR;
+  // No network, no external entities; errors are collected, not printed.
+  xmlDoc* doc = xmlReadMemory(text.data(), static_cast<int>(text.size()), path.c_str(), nullptr,
+                              XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+  if (!doc) {
+    const xmlError* e = xmlGetLastError();
+    return path + ": not XML: " + (e && e->message ? e->message : std::string("parse error")) +
+           (e ? " at line " + std::to_string(e->line) : std::string());
+  }
+  const xmlNode* root = xmlDocGetRootElement(doc);
   std::string problem;
-  if (!ok)
-    problem = path + ": not XML: " + XML_ErrorString(XML_GetErrorCode(parser)) + " at line " +
-              std::to_string(XML_GetCurrentLineNumber(parser));
-  XML_ParserFree(parser);
-  if (!problem.empty()) return problem;
-  if (scan.root != "svg") return path + ": the root element is <" + scan.root + ">, not <svg>";
-  if (scan.root_namespace != "http://www.w3.org/2000/svg")
-    return path + ": the root is not in the SVG namespace (xmlns=\"" + scan.root_namespace + "\")";
-  if (count) *count = scan.count;
-  return "";
+  if (!root || std::string(reinterpret_cast<const char*>(root->name)) != "svg")
+    problem = path + ": the root element is not <svg>";
+  else if (!root->ns || std::string(reinterpret_cast<const char*>(root->ns->href)) !=
+                            "http://www.w3.org/2000/svg")
+    problem = path + ": the root <svg> is not in the SVG namespace";
+  else if (count)
+    *count = count_elements(root, element);
+  xmlFreeDoc(doc);
+  return problem;
 }
 
 std::vector<Rows> data_blocks(const std::string& path) {

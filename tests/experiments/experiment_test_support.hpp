@@ -1,7 +1,7 @@
 // What the figure-experiment tests share: a scratch directory, running safeplan, reading the
-// outputs back (PNG signature, SVG parsed as XML with expat, the gnuplot data blocks), and the ZMP
-// of a trajectory evaluated independently of runtime/experiments/ (x = -n_y / f_z from the point
-// kernel's ground wrench, not its ZMP output).
+// outputs back (PNG signature, SVG parsed as XML with libxml2, the gnuplot data blocks), and the
+// ZMP of a trajectory evaluated independently of runtime/experiments/ (x = -n_y / f_z from the
+// point kernel's ground wrench, not its ZMP output).
 #pragma once
 
 #include <string>
@@ -37,7 +37,7 @@ std::vector<std::string> directory_names(const std::string& dir);
 /// not.
 std::string png_problem(const std::string& path);
 /// Empty when PATH parses as XML with the root element <svg> (SVG namespace), else why not. Counts
-/// the elements named ELEMENT into *COUNT when given.
+/// the elements named ELEMENT (anywhere under the root) into *COUNT when given.
 std::string svg_problem(const std::string& path, const std::string& element = "",
                         int* count = nullptr);
 

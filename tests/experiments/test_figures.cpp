@@ -63,6 +63,30 @@ int expect_boxes_contain_zmp(const std::string& trajectory, const Rows& boxes, i
   return checked;
 }
 
+// The checks themselves reject broken outputs (so a pass means something).
+TEST(Validators, RejectTruncatedAndForeignFiles) {
+  const TempDir dir;
+  const std::string out = dir.path + "/figures";
+  const Outcome r = safeplan(dir.path, {"experiment", "zmp-history", "--classical", kReference,
+                                        "--grid", "4", "--samples", "20", "-o", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string png = file_text(out + "/zmp_history.png");
+  const std::string svg = file_text(out + "/zmp_history.svg");
+  ASSERT_EQ(png_problem(out + "/zmp_history.png"), "");
+  ASSERT_EQ(svg_problem(out + "/zmp_history.svg"), "");
+  write_text(dir.path + "/cut.png", png.substr(0, png.size() / 2));
+  EXPECT_NE(png_problem(dir.path + "/cut.png"), "");
+  write_text(dir.path + "/renamed.png", svg);
+  EXPECT_NE(png_problem(dir.path + "/renamed.png"), "");
+  write_text(dir.path + "/cut.svg", svg.substr(0, svg.size() / 2));
+  EXPECT_NE(svg_problem(dir.path + "/cut.svg"), "");
+  write_text(dir.path + "/html.svg", "<html xmlns=\"http://www.w3.org/1999/xhtml\"></html>");
+  EXPECT_NE(svg_problem(dir.path + "/html.svg"), "");
+  write_text(dir.path + "/bare.svg", "<svg><g/></svg>");
+  EXPECT_NE(svg_problem(dir.path + "/bare.svg"), "") << "no SVG namespace";
+  EXPECT_NE(svg_problem(dir.path + "/missing.svg"), "");
+}
+
 TEST(ZmpHistory, DrawsGridNodesAndBoxesThatContainTheSampledZmp) {
   const TempDir dir;
   const std::string out = dir.path + "/figures";
