@@ -161,6 +161,30 @@ TEST(ZmpHistory, AZmpOutsideTheSoleShowsAsAViolation) {
   EXPECT_GT(blocks[3].back()[3], 0.015);  // the last box reaches past the toe
 }
 
+TEST(ZmpHistory, APlannedStepTakesItsGridFromTheFile) {
+  // A real classical plan (the paper's 7 cm step on a 10-point grid): N comes from its "method"
+  // block, and the stick figure's default label from the method and cost.
+  const TempDir dir;
+  const std::string plan = dir.path + "/classical.json";
+  const Outcome planned =
+      safeplan(dir.path, {"plan", std::string(SAFEMOTION_SOURCE_DIR) + "/models/hoap3/step7cm.yaml",
+                          "--method", "classical", "--grid", "10", "-o", plan});
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  const std::string out = dir.path + "/figures";
+  const Outcome r = safeplan(
+      dir.path, {"experiment", "zmp-history", "--classical", plan, "--samples", "200", "-o", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_figure(out, "zmp_history");
+  const std::vector<Rows> blocks = data_blocks(out + "/zmp_history.dat");
+  ASSERT_EQ(blocks.size(), 2u);
+  EXPECT_EQ(blocks[1].size(), 10u);
+  const Outcome stick = safeplan(dir.path, {"experiment", "stick", "--trajectory", plan, "--frames",
+                                            "3", "--keyframes", "5", "-o", out});
+  ASSERT_EQ(stick.code, 0) << stick.err;
+  EXPECT_NE(stick.out.find("| classical, time-minimum, 10-point grid |"), std::string::npos)
+      << stick.out;
+}
+
 TEST(ZmpEnclosure, BoxesForEachFormAndSplitContainTheSampledZmp) {
   const TempDir dir;
   const std::string out = dir.path + "/figures";
