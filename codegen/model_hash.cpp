@@ -57,9 +57,11 @@ std::string canonical_model_text(const Model& m) {
   return s;
 }
 
-std::string model_hash(const Model& m) {
+std::string model_hash(const Model& m) { return hash_text(canonical_model_text(m)); }
+
+std::string hash_text(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : canonical_model_text(m)) h = (h ^ c) * 1099511628211ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -15,4 +15,7 @@ std::string canonical_model_text(const Model& model);
 /// 16 hex digits.
 std::string model_hash(const Model& model);
 
+/// 64-bit FNV-1a of TEXT as 16 hex digits (the hash model_hash applies to the canonical text).
+std::string hash_text(const std::string& text);
+
 }  // namespace safemotion::codegen

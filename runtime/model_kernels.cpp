@@ -1,5 +1,6 @@
 #include "runtime/model_kernels.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "codegen/model_hash.hpp"
@@ -7,6 +8,24 @@
 #include "frontend/errors.hpp"
 
 namespace safemotion {
+namespace {
+
+KernelProvider installed_provider = nullptr;
+
+enum class KernelChoice { automatic, linked_only, provider_only };
+
+KernelChoice kernel_choice() {
+  const char* v = std::getenv("SAFEMOTION_KERNELS");
+  const std::string choice = v ? v : "";
+  if (choice.empty() || choice == "auto") return KernelChoice::automatic;
+  if (choice == "aot") return KernelChoice::linked_only;
+  if (choice == "jit") return KernelChoice::provider_only;
+  throw UserError(describe("environment", "SAFEMOTION_KERNELS", "auto, aot or jit", choice));
+}
+
+}  // namespace
+
+void set_kernel_provider(KernelProvider provider) { installed_provider = provider; }
 
 ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::string& base_dir,
                                          const std::string& source,
@@ -24,12 +43,21 @@ ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::s
     throw UserError(describe(source, "model.joints", "the chain's joints in order", got,
                              "the URDF changed since the file was written"));
   }
+  const KernelChoice choice = kernel_choice();
   const std::string hash = codegen::model_hash(out.model);
-  out.kernels = find_kernels(available, hash);
-  if (!out.kernels)
-    throw UserError(describe(source, "model", "a model with compiled kernels",
-                             "model hash " + hash + " (no shipped kernel set matches)",
-                             "generate kernels with safegen generate and add them to generated/"));
+  if (choice != KernelChoice::provider_only) out.kernels = find_kernels(available, hash);
+  if (!out.kernels && choice != KernelChoice::linked_only && installed_provider)
+    out.kernels = installed_provider(out.model, source);
+  if (!out.kernels) {
+    const std::string aot_hint = "build a planner for it with safemotion_add_planner (docs/AOT.md)";
+    throw UserError(describe(
+        source, "model", "a model with compiled kernels",
+        "model hash " + hash + " (no shipped kernel set matches)",
+        choice == KernelChoice::linked_only
+            ? "SAFEMOTION_KERNELS=aot turns off just-in-time kernels (docs/JIT.md): unset it, or " +
+                  aot_hint
+            : aot_hint));
+  }
   return out;
 }
 

@@ -15,9 +15,20 @@ struct ModelWithKernels {
   const KernelSet* kernels = nullptr;
 };
 
+/// Compiles kernels for a model that no linked set matches (runtime/jit/ registers one, so the
+/// runtime does not depend on a compiler). Returns a set that lives as long as the process;
+/// throws UserError naming SOURCE when it cannot.
+using KernelProvider = const KernelSet* (*)(const Model& model, const std::string& source);
+
+/// Installs the fallback load_model_with_kernels uses (null removes it).
+void set_kernel_provider(KernelProvider provider);
+
 /// Loads the URDF (a relative path is taken relative to BASE_DIR), builds the chain, checks the
 /// joint names against the reference, and finds in AVAILABLE the kernels generated from that
-/// model. Throws UserError naming SOURCE when any step fails.
+/// model, or else asks the installed provider. The environment variable SAFEMOTION_KERNELS
+/// chooses: "auto" (default: linked first, then the provider), "aot" (linked only) or "jit"
+/// (the provider only, to exercise it on a model whose kernels are linked). Throws UserError
+/// naming SOURCE when any step fails.
 ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::string& base_dir,
                                          const std::string& source,
                                          const std::vector<KernelSet>& available);

@@ -43,12 +43,17 @@ parse_line() {
 }
 
 # expand_args CASES_DIR: sets ARGV from ARGS, split on whitespace, @CASES@ replaced in each word.
+# Leading words NAME=VALUE (NAME in capitals) go to ENVS instead: the tool's environment.
 expand_args() {
   local word
-  ARGV=()
+  ARGV=() ENVS=()
   read -ra words <<<"$ARGS"
   for word in "${words[@]}"; do
-    ARGV+=("${word//@CASES@/$1}")
+    if [[ ${#ARGV[@]} -eq 0 && $word =~ ^[A-Z_][A-Z0-9_]*= ]]; then
+      ENVS+=("${word//@CASES@/$1}")
+    else
+      ARGV+=("${word//@CASES@/$1}")
+    fi
   done
 }
 
@@ -110,9 +115,11 @@ export LSAN_OPTIONS="suppressions=$(dirname "$(readlink -f "$0")")/lsan.supp:pri
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# The working directory is empty and scratch, so a command that writes files cannot dirty the tree.
-(cd "$work" && exec timeout --kill-after=5 "$TIMEOUT_SECONDS" "$SAFEGEN" "${ARGV[@]}" \
-   </dev/null >"$work/stdout" 2>"$work/stderr")
+# The working directory is empty and scratch, so a command that writes files cannot dirty the tree;
+# so is the kernel cache of a tool that compiles kernels just in time (docs/JIT.md).
+export SAFEMOTION_CACHE=$work/kernel-cache
+(cd "$work" && exec env "${ENVS[@]}" timeout --kill-after=5 "$TIMEOUT_SECONDS" "$SAFEGEN" \
+   "${ARGV[@]}" </dev/null >"$work/stdout" 2>"$work/stderr")
 rc=$?
 out=$(cat "$work/stdout")
 err=$(cat "$work/stderr")
@@ -149,7 +156,9 @@ for s in "${SUBSTRINGS[@]}"; do
   fi
 done
 
-printf 'case:     %s\ncommand:  %s' "$NAME" "$SAFEGEN"
+printf 'case:     %s\ncommand: ' "$NAME"
+[[ ${#ENVS[@]} -gt 0 ]] && printf ' %q' "${ENVS[@]}"
+printf ' %s' "$SAFEGEN"
 printf ' %q' "${ARGV[@]}"
 printf '\nexit:     %s (expected %s)\n' "$rc" "$EXPECTED"
 if [[ ${#failures[@]} -eq 0 ]]; then

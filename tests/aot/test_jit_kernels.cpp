@@ -1,0 +1,146 @@
+// JitKernels directly (runtime/jit/, docs/JIT.md), for the two-link pendulum, which no shipped
+// kernel set covers: a compile into an empty cache, a cache hit with the same bits, and an
+// entry whose checksum is right but whose object the backend rejects (a compile or load error),
+// reported and rebuilt.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "frontend/chain_builder.hpp"
+#include "frontend/urdf_loader.hpp"
+#include "runtime/jit/jit_kernels.hpp"
+#include "runtime/jit/kernel_cache.hpp"
+
+namespace safemotion::jit {
+namespace {
+
+namespace fs = std::filesystem;
+
+Model pendulum() {
+  ChainOptions options;
+  options.root = "base";
+  options.tip = "tip";
+  return build_chain(load_urdf(std::string(SAFEMOTION_SOURCE_DIR) + "/models/test/pendulum2.urdf"),
+                     options);
+}
+
+/// The double kernel's outputs at a fixed state.
+std::vector<double> values(const KernelSet& k) {
+  std::vector<double> in = {0.3, -0.7, 1.1, 0.4, -2.0, 0.9};
+  in.resize(static_cast<std::size_t>(k.inputs()), 0.25);
+  std::vector<double> out(static_cast<std::size_t>(k.outputs()));
+  k.values(in.data(), out.data());
+  return out;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+/// The key an entry's header names (its second line, "key KEY").
+std::string entry_key(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string format, word, key;
+  in >> format >> word >> key;
+  EXPECT_EQ(word, "key") << path;
+  return key;
+}
+
+class JitKernelsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cache_ = (fs::path(::testing::TempDir()) /
+              ("safemotion-jit-test-" +
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())))
+                 .string();
+    fs::remove_all(cache_);
+    options_.cache_dir = cache_;
+  }
+  void TearDown() override { fs::remove_all(cache_); }
+
+  std::string cache_;
+  JitOptions options_;
+};
+
+TEST_F(JitKernelsTest, CompilesThenLoadsTheSameBitsFromTheCache) {
+  const Model model = pendulum();
+  const JitCounters before = jit_counters();
+  JitKernels first(model, "pendulum2", options_);
+  EXPECT_FALSE(first.report().from_cache);
+  ASSERT_FALSE(first.report().cache_file.empty());
+  EXPECT_TRUE(fs::exists(first.report().cache_file));
+  EXPECT_EQ(first.kernels().joints, 2);
+  const std::vector<double> fresh = values(first.kernels());
+
+  JitKernels second(model, "pendulum2", options_);
+  EXPECT_TRUE(second.report().from_cache);
+  EXPECT_EQ(second.report().cache_file, first.report().cache_file);
+  EXPECT_TRUE(same_bits(values(second.kernels()), fresh));
+  const JitCounters after = jit_counters();
+  EXPECT_EQ(after.compiles - before.compiles, 1);
+  EXPECT_EQ(after.cache_hits - before.cache_hits, 1);
+  EXPECT_EQ(after.recoveries - before.recoveries, 0);
+}
+
+TEST_F(JitKernelsTest, AnEntryTheBackendRejectsIsRebuilt) {
+  const Model model = pendulum();
+  std::string path;
+  std::vector<double> fresh;
+  {
+    JitKernels first(model, "pendulum2", options_);
+    path = first.report().cache_file;
+    fresh = values(first.kernels());
+  }
+  // Intact as a cache entry (right key, sizes and checksums), but not an object file: only
+  // loading it (LLJIT or dlopen) fails.
+  ASSERT_EQ(write_cache_entry(path, entry_key(path), {"this is not an object file"}), "");
+  ASSERT_EQ(read_cache_entry(path, entry_key(path)).status, CacheEntry::valid);
+
+  const JitCounters before = jit_counters();
+  JitKernels rebuilt(model, "pendulum2", options_);
+  EXPECT_TRUE(rebuilt.report().recovered);
+  EXPECT_FALSE(rebuilt.report().from_cache);
+  EXPECT_TRUE(same_bits(values(rebuilt.kernels()), fresh));
+  EXPECT_EQ(jit_counters().recoveries - before.recoveries, 1);
+
+  JitKernels again(model, "pendulum2", options_);
+  EXPECT_TRUE(again.report().from_cache);
+  EXPECT_FALSE(again.report().recovered);
+}
+
+TEST(KernelCache, RejectsDamagedEntries) {
+  const std::string path = ::testing::TempDir() + "/safemotion-cache-entry-test.kernels";
+  ASSERT_EQ(write_cache_entry(path, "k1", {"abc", std::string("\0\1\2", 3)}), "");
+  CacheEntry good = read_cache_entry(path, "k1");
+  ASSERT_EQ(good.status, CacheEntry::valid) << good.problem;
+  ASSERT_EQ(good.blobs.size(), 2u);
+  EXPECT_EQ(good.blobs[1], std::string("\0\1\2", 3));
+
+  EXPECT_EQ(read_cache_entry(path, "k2").status, CacheEntry::corrupt);  // another key
+  EXPECT_EQ(read_cache_entry(path + ".missing", "k1").status, CacheEntry::missing);
+
+  std::ostringstream all;
+  all << std::ifstream(path, std::ios::binary).rdbuf();
+  const std::string text = all.str();
+  auto rewrite = [&](const std::string& t) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << t;
+    return read_cache_entry(path, "k1");
+  };
+  CacheEntry truncated = rewrite(text.substr(0, text.size() - 1));
+  EXPECT_EQ(truncated.status, CacheEntry::corrupt);
+  EXPECT_EQ(truncated.problem, "truncated");
+  std::string flipped = text;
+  flipped[flipped.size() - 4] ^= 1;  // a byte of the first blob
+  EXPECT_EQ(rewrite(flipped).problem, "a blob whose checksum does not match");
+  EXPECT_EQ(rewrite(text + "x").problem, "trailing bytes");
+  EXPECT_EQ(rewrite("").status, CacheEntry::corrupt);
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace safemotion::jit
