@@ -88,6 +88,9 @@ CompileResult compile_unit(const std::string& file, const std::vector<std::strin
     diag_out << "clang rejected the cc1 invocation\n";
     return r;
   }
+  // The driver's -disable-free stays: clang keeps each unit's AST and module reachable instead
+  // of freeing them (so leak checkers stay quiet). A process compiles each model once, and
+  // freeing them looked slower when measured (docs/JIT.md).
   clang::CompilerInstance instance;
   instance.setInvocation(std::move(invocation));
   instance.createDiagnostics(new clang::TextDiagnosticPrinter(diag_out, diag_options.get()),
