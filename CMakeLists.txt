@@ -30,6 +30,7 @@ add_subdirectory(runtime)
 add_subdirectory(frontend)
 add_subdirectory(codegen)
 add_subdirectory(generated)
+include(cmake/SafemotionPackage.cmake)
 
 if(SAFEMOTION_BUILD_TESTS)
   enable_testing()

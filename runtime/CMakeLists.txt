@@ -2,16 +2,10 @@
 add_library(safemotion_interval INTERFACE)
 target_include_directories(safemotion_interval INTERFACE ${PROJECT_SOURCE_DIR})
 
-# The kernel sets linked in from generated/ (names from the top-level SAFEMOTION_SHIPPED_KERNELS).
-set(includes "")
-set(entries "")
-foreach(name IN LISTS SAFEMOTION_SHIPPED_KERNELS)
-  string(APPEND includes "#include \"${name}.h\"\n")
-  string(APPEND entries "SAFEMOTION_SHIPPED(${name}), ")
-endforeach()
-set(SHIPPED_INCLUDES "${includes}")
-set(SHIPPED_ENTRIES "${entries}")
-configure_file(shipped_kernels.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shipped_kernels.cpp @ONLY)
+# The kernel sets shipped in generated/ (names from the top-level SAFEMOTION_SHIPPED_KERNELS).
+include(${PROJECT_SOURCE_DIR}/cmake/SafemotionKernels.cmake)
+safemotion_kernel_registry(${CMAKE_CURRENT_BINARY_DIR}/shipped_kernels.cpp
+  KERNELS ${SAFEMOTION_SHIPPED_KERNELS})
 
 # Trajectories, input enclosures, bounding, files: the planner's runtime.
 add_library(safemotion_runtime
@@ -34,6 +28,8 @@ target_link_libraries(safemotion_runtime PUBLIC safemotion_interval safemotion_c
 find_package(yaml-cpp REQUIRED)
 target_link_libraries(safemotion_runtime PUBLIC yaml-cpp)
 
+# The registry of the shipped kernel sets: linked by each program that wants them (safeplan, the
+# tests), not by the libraries, so an ahead-of-time planner can link its own registry instead.
 add_library(safemotion_shipped ${CMAKE_CURRENT_BINARY_DIR}/shipped_kernels.cpp)
 target_link_libraries(safemotion_shipped PUBLIC safemotion_runtime)
 foreach(name IN LISTS SAFEMOTION_SHIPPED_KERNELS)
@@ -41,6 +37,8 @@ foreach(name IN LISTS SAFEMOTION_SHIPPED_KERNELS)
 endforeach()
 
 add_subdirectory(planner)
+add_subdirectory(experiments)
+add_subdirectory(multistart)
 
 # The subcommands of safeplan, one file each.
 add_library(safemotion_commands
@@ -48,8 +46,22 @@ add_library(safemotion_commands
   commands/plan_command.cpp
   commands/trajectory_commands.cpp
   commands/experiment_command.cpp
+  commands/multistart_command.cpp
 )
-target_link_libraries(safemotion_commands PUBLIC safemotion_planner)
+target_link_libraries(safemotion_commands PUBLIC safemotion_planner safemotion_multistart
+                      safemotion_experiments)
 
-add_executable(safeplan safeplan_main.cpp)
-target_link_libraries(safeplan PRIVATE safemotion_commands)
+# safeplan's main() as a library, so every planner executable (safeplan, and each one
+# safemotion_add_planner builds) shares it and differs only in the kernel registry it links.
+add_library(safemotion_safeplan_main STATIC safeplan_main.cpp)
+target_link_libraries(safemotion_safeplan_main PUBLIC safemotion_commands)
+
+add_executable(safeplan ${CMAKE_CURRENT_BINARY_DIR}/shipped_kernels.cpp)
+target_link_libraries(safeplan PRIVATE safemotion_safeplan_main)
+foreach(name IN LISTS SAFEMOTION_SHIPPED_KERNELS)
+  target_link_libraries(safeplan PRIVATE ${name}_kernels)
+endforeach()
+
+# Just-in-time kernels for models with none linked in (runtime/jit/, docs/JIT.md).
+add_subdirectory(jit)
+target_link_libraries(safemotion_safeplan_main PUBLIC safemotion_jit)

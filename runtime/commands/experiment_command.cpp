@@ -6,6 +6,7 @@
 
 #include "runtime/commands/command.hpp"
 #include "runtime/experiment_table1.hpp"
+#include "runtime/experiments/figure_commands.hpp"
 
 namespace safemotion {
 namespace {
@@ -30,7 +31,10 @@ Command add_table1_experiment(CLI::App& experiment) {
 Command add_experiment_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("experiment", "the paper's experiments, reproduced");
   cmd->require_subcommand(1);
-  const std::vector<Command> experiments = {add_table1_experiment(*cmd)};
+  const std::vector<Command> experiments = {
+      add_table1_experiment(*cmd), safemotion::experiments::add_zmp_history_experiment(*cmd),
+      safemotion::experiments::add_zmp_enclosure_experiment(*cmd),
+      safemotion::experiments::add_stick_experiment(*cmd)};
   return {cmd, [experiments] {
             for (const Command& e : experiments)
               if (e.app->parsed()) return e.run();

@@ -60,19 +60,17 @@ Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
   Json problem = planner::problem_json(p);
   problem.erase("source");
   const Discretisation& d = p.discretisation;
-  // Only what the method uses: --grid does not change a safe batch, --splits a classical one.
+  // What the runs use: --grid does not change a safe batch; the safe discretisation changes
+  // every batch, since it also makes the certificate of a classical plan.
   Json discretisation = Json::object();
-  if (d.method == MethodKind::Classical) {
-    discretisation["grid"] = d.grid;
-  } else {
-    discretisation["intervals"] = d.intervals;
-    discretisation["form"] = d.form;
-    if (d.form == "taylor") discretisation["order"] = d.order;
-    if (d.tol > 0.0)
-      discretisation["tol"] = d.tol;
-    else
-      discretisation["splits"] = d.splits;
-  }
+  if (d.method == MethodKind::Classical) discretisation["grid"] = d.grid;
+  discretisation["intervals"] = d.intervals;
+  discretisation["form"] = d.form;
+  if (d.form == "taylor") discretisation["order"] = d.order;
+  if (d.tol > 0.0)
+    discretisation["tol"] = d.tol;
+  else
+    discretisation["splits"] = d.splits;
   return {{"problem_file", options.problem_file},
           {"method", d.method == MethodKind::Safe ? "safe" : "classical"},
           {"cost", p.cost == CostKind::Time ? "time" : "energy"},

@@ -15,5 +15,4 @@ add_library(safemotion_planner
   plan.cpp
   summary.cpp
 )
-target_link_libraries(safemotion_planner PUBLIC safemotion_runtime safemotion_shipped
-                      PRIVATE PkgConfig::IPOPT)
+target_link_libraries(safemotion_planner PUBLIC safemotion_runtime PRIVATE PkgConfig::IPOPT)

@@ -36,3 +36,15 @@ target_link_libraries(bench_bounds PRIVATE safemotion_shipped benchmark::benchma
 target_compile_definitions(bench_bounds PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME performance.bounds_smoke COMMAND bench_bounds --quick --benchmark_min_time=0.01)
 set_tests_properties(performance.bounds_smoke PROPERTIES LABELS performance TIMEOUT 300)
+
+# The generic-library baseline of the interval kernel: the templated Newton-Euler evaluated with
+# Boost.Interval (two rounding policies) against the generated kernel, on the same boxes: time
+# and enclosure width (bench_boost_interval.cpp; docs/PERFORMANCE.md). -frounding-math for the
+# Boost policy that switches the rounding mode; the generated kernel is compiled elsewhere.
+add_executable(bench_boost_interval bench_boost_interval.cpp)
+target_link_libraries(bench_boost_interval PRIVATE safemotion_shipped benchmark::benchmark)
+target_compile_definitions(bench_boost_interval PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(bench_boost_interval PRIVATE -frounding-math)
+add_test(NAME performance.boost_interval_smoke
+         COMMAND bench_boost_interval --benchmark_min_time=0.01)
+set_tests_properties(performance.boost_interval_smoke PROPERTIES LABELS performance TIMEOUT 120)

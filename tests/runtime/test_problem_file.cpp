@@ -59,7 +59,7 @@ void expect_paper_step(const Problem& p, double step, int intervals) {
   EXPECT_EQ(*p.end.z, 0.0);
   EXPECT_EQ(*p.end.pitch, 0.0);
   EXPECT_FALSE(p.end.y || p.end.roll || p.end.yaw);
-  EXPECT_EQ(p.duration, std::make_pair(0.1, 3.0));
+  EXPECT_EQ(p.duration, std::make_pair(0.01, 3.0));
   EXPECT_TRUE(p.limits.empty());  // the URDF's limits (the facts sheet's)
   ASSERT_TRUE(p.zmp_x);
   EXPECT_EQ(*p.zmp_x, std::make_pair(-0.04, 0.068));
