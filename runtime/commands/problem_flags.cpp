@@ -1,5 +1,7 @@
 #include "runtime/commands/problem_flags.hpp"
 
+#include <cstdio>
+
 #include "frontend/errors.hpp"
 #include "runtime/kernel_set.hpp"
 #include "runtime/problem_file.hpp"
@@ -44,9 +46,12 @@ Problem ProblemFlags::read() const {
   if (max_iterations > 0) p.solver.max_iterations = max_iterations;
   if (seed) p.seed = *seed;
   if (!duration.empty()) {
-    if (!(duration[0] <= duration[1]))
-      throw UserError("--duration: expected MIN,MAX with MIN <= MAX, got " +
-                      std::to_string(duration[0]) + "," + std::to_string(duration[1]));
+    if (!(duration[0] < duration[1])) {
+      char got[64];
+      std::snprintf(got, sizeof got, "%g,%g", duration[0], duration[1]);
+      throw UserError(std::string("--duration: expected MIN,MAX seconds with MIN < MAX, got ") +
+                      got + "; hint: for example --duration 1,3");
+    }
     p.duration = {duration[0], duration[1]};
   }
   return p;

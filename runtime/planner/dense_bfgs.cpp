@@ -39,6 +39,17 @@ void DenseBfgs::update(const std::vector<double>& s, const std::vector<double>& 
   if (!(sr > 0.0)) return;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j) b_[i * n + j] += r[i] * r[j] / sr - bs[i] * bs[j] / sbs;
+  scaled_ = true;  // only the identity is scaled
+}
+
+void DenseBfgs::structure(int n, int* rows, int* cols) {
+  int k = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      rows[k] = i;
+      cols[k] = j;
+      ++k;
+    }
 }
 
 void DenseBfgs::lower_triangle(double* values) const {

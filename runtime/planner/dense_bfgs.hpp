@@ -5,7 +5,8 @@
 //
 // Powell's damping (Nocedal and Wright, Numerical Optimization, procedure 18.2) keeps the matrix
 // positive definite when the step's curvature s'y is small or negative, as it is across the safe
-// rows' kinks. The first update scales the identity by y'y / s'y (ibid., eq. 6.20).
+// rows' kinks. The first update, when its s'y > 0, scales the identity by y'y / s'y first
+// (ibid., eq. 6.20).
 #pragma once
 
 #include <vector>
@@ -22,6 +23,8 @@ class DenseBfgs {
 
   /// The lower triangle, row by row: (0,0), (1,0), (1,1), (2,0), ...
   void lower_triangle(double* values) const;
+  /// The rows and columns of lower_triangle's entries, for an n x n matrix.
+  static void structure(int n, int* rows, int* cols);
 
   int size() const { return n_; }
 

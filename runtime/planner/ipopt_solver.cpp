@@ -152,48 +152,46 @@ class PlannerTnlp : public Ipopt::TNLP {
   }
 
   // The dense BFGS model (IpoptSettings::dense_hessian): updated with the secant pair of the
-  // Lagrangian, with this call's multipliers, between the last point and this one.
-  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
-              bool, Index, Index* iRow, Index* jCol, Number* values) override {
+  // Lagrangian, with this call's multipliers, between the last point and this one. Ipopt's
+  // restoration phase asks for the Hessian of another Lagrangian (obj_factor 0, its own
+  // multipliers): it gets a model of its own, so neither phase's curvature pollutes the other's.
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* iRow, Index* jCol, Number* values) override {
     if (!values) {
-      Index k = 0;
-      for (Index i = 0; i < n; ++i)
-        for (Index j = 0; j <= i; ++j) {
-          iRow[k] = i;
-          jCol[k] = j;
-          ++k;
-        }
+      DenseBfgs::structure(n, iRow, jCol);
       return true;
     }
     return guarded([&] {
       const std::vector<double> at(x, x + n);
       if (grad_at_ != at) {
         double v = 0.0;
-        grad_.resize(static_cast<size_t>(n));
-        if (!nlp_.cost(x, v, grad_.data())) return false;
+        std::vector<double> grad(static_cast<size_t>(n));
+        if (!nlp_.cost(x, v, grad.data())) return false;
+        grad_ = std::move(grad);
         grad_at_ = at;
       }
       if (jac_at_ != at) {
-        jac_.resize(nlp_.jacobian_structure().size());
-        if (!nlp_.jacobian_values(x, jac_.data())) return false;
+        std::vector<double> jac(nlp_.jacobian_structure().size());
+        if (!nlp_.jacobian_values(x, jac.data())) return false;
+        jac_ = std::move(jac);
         jac_at_ = at;
       }
-      if (!hessian_) hessian_.emplace(n);
-      if (!previous_at_.empty() && previous_at_ != at) {
-        const std::vector<double> now = lagrangian_gradient(obj_factor, grad_, jac_, m, lambda),
-                                  before = lagrangian_gradient(obj_factor, previous_grad_,
-                                                               previous_jac_, m, lambda);
+      HessianModel& h = hessians_[obj_factor == 0.0 ? 1 : 0];
+      if (!h.bfgs) h.bfgs.emplace(n);
+      if (!h.at.empty() && h.at != at) {
+        const std::vector<double> now = lagrangian_gradient(obj_factor, grad_, jac_, lambda),
+                                  before = lagrangian_gradient(obj_factor, h.grad, h.jac, lambda);
         std::vector<double> step(at.size()), change(at.size());
         for (size_t i = 0; i < at.size(); ++i) {
-          step[i] = at[i] - previous_at_[i];
+          step[i] = at[i] - h.at[i];
           change[i] = now[i] - before[i];
         }
-        hessian_->update(step, change);
+        h.bfgs->update(step, change);
       }
-      previous_at_ = at;
-      previous_grad_ = grad_;
-      previous_jac_ = jac_;
-      hessian_->lower_triangle(values);
+      h.at = at;
+      h.grad = grad_;
+      h.jac = jac_;
+      h.bfgs->lower_triangle(values);
       return true;
     });
   }
@@ -223,13 +221,13 @@ class PlannerTnlp : public Ipopt::TNLP {
   }
 
   std::vector<double> lagrangian_gradient(double obj_factor, const std::vector<double>& grad,
-                                          const std::vector<double>& jac, Index m,
+                                          const std::vector<double>& jac,
                                           const Number* lambda) const {
     std::vector<double> out(grad.size());
     for (size_t i = 0; i < grad.size(); ++i) out[i] = obj_factor * grad[i];
     const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
     for (size_t e = 0; e < st.size(); ++e)
-      if (st[e].first < m) out[static_cast<size_t>(st[e].second)] += jac[e] * lambda[st[e].first];
+      out[static_cast<size_t>(st[e].second)] += jac[e] * lambda[st[e].first];
     return out;
   }
 
@@ -261,9 +259,12 @@ class PlannerTnlp : public Ipopt::TNLP {
   double window_cost_ = std::numeric_limits<double>::infinity();
   Index window_start_ = 0;
   bool stalled_ = false;
-  std::optional<DenseBfgs> hessian_;
+  struct HessianModel {
+    std::optional<DenseBfgs> bfgs;
+    std::vector<double> at, grad, jac;  // the point of the last update, and its derivatives
+  };
+  HessianModel hessians_[2];  // [0] the optimisation, [1] Ipopt's restoration phase
   std::vector<double> grad_at_, grad_, jac_at_, jac_;  // the last gradient and Jacobian, and where
-  std::vector<double> previous_at_, previous_grad_, previous_jac_;  // at the last eval_h
 };
 
 std::string status_text(Ipopt::ApplicationReturnStatus s) {

@@ -27,8 +27,8 @@ struct IpoptSettings {
   double tol = 1e-8;
   double constr_viol_tol = 1e-9;  // unscaled constraint violation at termination
   int max_iterations = 500;
-  int memory = 6;  // limited_memory_max_history (the planner uses 2 n: with Ipopt's default 6
-                   // the L-BFGS model of 19 parameters wanders for hundreds of iterations)
+  int memory = 6;  // limited_memory_max_history, for dense_hessian = false (2 n serves the
+                   // planner: with Ipopt's default 6 its L-BFGS model of 19 parameters wanders)
   /// > 0: two more ways to stop, whatever the dual infeasibility, for the safe discretisation,
   /// whose rows are not differentiable where the maximum moves between sub-intervals or is
   /// attained on a whole interval:
@@ -59,7 +59,7 @@ struct IpoptSettings {
 
 struct SolveOutcome {
   std::string status;      // see the header comment
-  bool converged = false;  // solved or solved_to_acceptable_level
+  bool converged = false;  // solved, solved_to_acceptable_level or solved_stalled
   int ipopt_status = 0;    // Ipopt's ApplicationReturnStatus
   int iterations = 0;
   double cost = 0.0;

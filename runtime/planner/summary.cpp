@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace safemotion::planner {
@@ -27,7 +28,11 @@ std::string method_line(const Problem& p) {
 
 // Margins in different units (rad, N m, m, N) compared on one scale: relative to the limit
 // where it is larger than 1, absolute below (limits of 0, such as the ratio-free ZMP rows).
-double relative(double margin, double limit) { return margin / std::max(1.0, std::abs(limit)); }
+// NaN (an empty or undefined bound) counts as the worst margin of all.
+double relative(double margin, double limit) {
+  const double r = margin / std::max(1.0, std::abs(limit));
+  return std::isnan(r) ? -std::numeric_limits<double>::infinity() : r;
+}
 
 std::string dense_line(const PlanResult& r, double duration) {
   const DenseCheck& d = *r.dense;
@@ -36,7 +41,7 @@ std::string dense_line(const PlanResult& r, double duration) {
   size_t worst = 0;
   for (size_t i = 0; i < d.items.size(); ++i) {
     const double lim = r.constraints[i].limit, wl = r.constraints[worst].limit;
-    if (relative(d.items[i].worst - lim, lim) > relative(d.items[worst].worst - wl, wl)) worst = i;
+    if (relative(lim - d.items[i].worst, lim) < relative(wl - d.items[worst].worst, wl)) worst = i;
   }
   const Constraint& c = r.constraints[worst];
   const DenseCheck::Item& it = d.items[worst];
@@ -61,7 +66,7 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
     const Certificate& c = *r.certificate;
     const CertificateEntry* worst = nullptr;
     for (const CertificateEntry& e : c.entries)
-      if (!worst || !(relative(e.margin(), e.limit) >= relative(worst->margin(), worst->limit)))
+      if (!worst || relative(e.margin(), e.limit) < relative(worst->margin(), worst->limit))
         worst = &e;
     out << "  certified   " << (r.certified ? "yes" : "no");
     if (!r.certified && !c.failure.empty()) out << " (" << c.failure << ")";

@@ -56,6 +56,11 @@ expect urdf_unreadable 2 garbage.urdf -- \
 
 expect bad_flag 2 --method -- \
   plan "$src/models/hoap3/step5cm.yaml" --method gridless -o "$work/c.json"
+[ -e "$work/c.json" ] && fail "bad_flag: an output file was written"
+
+expect duration_reversed 2 --duration "MIN < MAX" -- \
+  plan "$src/models/hoap3/step5cm.yaml" --duration 3,1 -o "$work/f.json"
+[ -e "$work/f.json" ] && fail "duration_reversed: an output file was written"
 
 # At 5 rad/s the shortest 5 cm step takes 0.0477 s: [0.01, 0.011] is infeasible.
 sed -e "s|^duration: .*|duration: [0.01, 0.011]|" \

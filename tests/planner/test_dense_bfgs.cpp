@@ -55,18 +55,34 @@ TEST(DenseBfgs, MeetsTheSecantConditionOnAQuadratic) {
   }
 }
 
-// Negative curvature (s'y < 0), as across a kink of a safe row: the damped update keeps B
-// positive definite.
+// Negative curvature (s'y < 0), as across a kink of a safe row: Powell's damping replaces y by
+// r = theta y + (1 - theta) B s with s'r = 0.2 s'Bs, the update meets B s = r, and B stays
+// positive definite. From B = I, s = e2, y = -5 e2: theta = 0.8 / 6, r = 0.2 e2.
 TEST(DenseBfgs, DampingKeepsItPositiveDefinite) {
   DenseBfgs b(2);
-  b.update({1.0, 0.0}, {2.0, 0.0});
+  b.update({1.0, 0.0}, {1.0, 0.0});  // s'y > 0, y'y / s'y = 1: B stays I
+  ASSERT_EQ(full(b), (std::vector<double>{1, 0, 0, 1}));
   b.update({0.0, 1.0}, {0.0, -5.0});
-  b.update({1.0, 1.0}, {-3.0, -3.0});
   const std::vector<double> m = full(b);
-  EXPECT_GT(m[0], 0.0);
-  EXPECT_GT(m[0] * m[3] - m[1] * m[2], 0.0);
+  EXPECT_NEAR(m[3], 0.2, 1e-15);  // B s = r: s'B s = 0.2 s'(I)s
+  EXPECT_NEAR(m[1], 0.0, 1e-15);
+  EXPECT_NEAR(m[0], 1.0, 1e-15);
+  b.update({1.0, 1.0}, {-3.0, -3.0});
+  const std::vector<double> p = full(b);
+  EXPECT_GT(p[0], 0.0);
+  EXPECT_GT(p[0] * p[3] - p[1] * p[2], 0.0);
   for (const std::vector<double>& v : {std::vector<double>{1, -1}, {0.3, 2}, {-1, 0.01}})
-    EXPECT_GT(dot(v, times(m, v)), 0.0);
+    EXPECT_GT(dot(v, times(p, v)), 0.0);
+}
+
+TEST(DenseBfgs, StructureListsTheLowerTriangleRowByRow) {
+  int rows[6], cols[6];
+  DenseBfgs::structure(3, rows, cols);
+  const int want_rows[6] = {0, 1, 1, 2, 2, 2}, want_cols[6] = {0, 0, 1, 0, 1, 2};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(rows[k], want_rows[k]) << k;
+    EXPECT_EQ(cols[k], want_cols[k]) << k;
+  }
 }
 
 TEST(DenseBfgs, IgnoresAZeroStepAndNonFinitePairs) {

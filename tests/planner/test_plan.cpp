@@ -130,11 +130,17 @@ TEST(Plan, SafeTimeSolvesCertifiesAndVerifies) {
   EXPECT_TRUE(saw_velocity);
 }
 
+// The energy-minimum of T in [1, 5] is the shortest step, T = 1, with E = 0.114765 for both
+// methods (docs/RESULTS.md): a solve that stops early (as a broken stall rule did, at 0.133)
+// misses it.
+constexpr double kEnergyMinimum = 0.114765;
+
 TEST(Plan, ClassicalEnergySolves) {
   const Problem p = small(MethodKind::Classical, CostKind::Energy);
   const ModelWithKernels mk = step_model(p);
   const PlanResult r = plan(p, mk);
   expect_solved(r);
+  EXPECT_NEAR(r.solve.cost, kEnergyMinimum, 1e-5);
   TempDir dir;
   const Verification v = check_file(r, p, dir);
   // The paper's point: the classical optimum meets the limits at the grid points only.
@@ -150,6 +156,10 @@ TEST(Plan, SafeEnergySolvesCertifiesAndVerifies) {
   const ModelWithKernels mk = step_model(p);
   const PlanResult r = plan(p, mk);
   expect_solved(r);
+  // Within 0.2 %: the safe rows' enclosures (Taylor order 2, N_b = 8 here) overestimate, so the
+  // safe feasible set is a little smaller than the classical one.
+  EXPECT_GE(r.solve.cost, kEnergyMinimum - 1e-5);
+  EXPECT_LT(r.solve.cost, kEnergyMinimum * 1.002);
   EXPECT_TRUE(r.certified) << r.certificate->failure;
   EXPECT_FALSE(r.dense->violated);
   TempDir dir;
