@@ -14,8 +14,7 @@ int main(int argc, char** argv) {
   jit::install_jit_kernel_provider();  // models with no kernels linked in: compile them now
   const std::vector<Command> commands = {
       add_plan_command(app),  add_verify_command(app),     add_eval_command(app),
-      add_bound_command(app), add_experiment_command(app),
-      add_multistart_command(app),
+      add_bound_command(app), add_experiment_command(app), add_multistart_command(app),
   };
   if (int code = parse_command_line(app, argc, argv); code >= 0) return code;
   return run_guarded("safeplan", [&] {
