@@ -12,6 +12,7 @@ add_library(safemotion_runtime
   bspline.cpp
   trajectory.cpp
   input_ranges.cpp
+  atomic_write.cpp
   trajectory_file.cpp
   kernel_set.cpp
   piece_enclosure.cpp

@@ -1,11 +1,7 @@
 #include "runtime/trajectory_file.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -13,6 +9,7 @@
 #include <stdexcept>
 
 #include "frontend/errors.hpp"
+#include "runtime/atomic_write.hpp"
 
 namespace safemotion {
 namespace {
@@ -208,38 +205,6 @@ Trajectory parse_spline(const Validator& val, const Json& s, double duration,
   return Trajectory(std::move(basis), duration, std::move(ctrl));
 }
 
-// Write `text` to a temporary file beside `path`, then rename it over `path`.
-void write_atomically(const std::string& path, const std::string& text) {
-  std::string tmp = path + ".tmp-XXXXXX";
-  const int fd = mkstemp(tmp.data());
-  if (fd < 0) {
-    throw UserError(
-        describe(path, "(file)", "a writable location",
-                 std::string("cannot create a temporary file: ") + std::strerror(errno)));
-  }
-  int error = ::fchmod(fd, 0644) == 0 ? 0 : errno;  // mkstemp creates 0600
-  const char* data = text.data();
-  std::size_t left = text.size();
-  while (error == 0 && left > 0) {
-    const ssize_t wrote = ::write(fd, data, left);
-    if (wrote < 0) {
-      if (errno == EINTR) continue;
-      error = errno;
-      break;
-    }
-    data += wrote;
-    left -= static_cast<std::size_t>(wrote);
-  }
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(tmp.c_str());
-    throw UserError(describe(path, "(file)", "a writable location",
-                             std::string("write failed: ") + std::strerror(error)));
-  }
-}
-
 // Copy the keys of `from` that `to` does not have yet, in order.
 void append_missing(Json& to, const Json& from) {
   if (!from.is_object()) return;
@@ -332,7 +297,7 @@ Json to_json(const TrajectoryDocument& doc) {
 }
 
 void write_trajectory_file(const std::string& path, const TrajectoryDocument& doc) {
-  write_atomically(path, to_json(doc).dump(2) + "\n");
+  write_file_atomically(path, to_json(doc).dump(2) + "\n");
 }
 
 }  // namespace safemotion

@@ -1,7 +1,6 @@
 # `safeplan multistart`: worker processes, the resumable results CSV, progress and the
 # repeatability summary (docs/MULTISTART.md).
 add_library(safemotion_multistart
-  atomic_write.cpp
   run_record.cpp
   results_file.cpp
   worker_pool.cpp

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "frontend/errors.hpp"
-#include "runtime/multistart/atomic_write.hpp"
+#include "runtime/atomic_write.hpp"
 #include "runtime/multistart/progress.hpp"
 #include "runtime/multistart/results_file.hpp"
 #include "runtime/multistart/summary.hpp"

@@ -11,7 +11,7 @@
 #include <set>
 
 #include "frontend/errors.hpp"
-#include "runtime/multistart/atomic_write.hpp"
+#include "runtime/atomic_write.hpp"
 
 namespace safemotion::multistart {
 namespace {

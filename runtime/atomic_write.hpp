@@ -4,9 +4,9 @@
 
 #include <string>
 
-namespace safemotion::multistart {
+namespace safemotion {
 
 /// Writes TEXT to PATH atomically. Throws UserError naming PATH when it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& text);
 
-}  // namespace safemotion::multistart
+}  // namespace safemotion

@@ -1,4 +1,4 @@
-#include "runtime/multistart/atomic_write.hpp"
+#include "runtime/atomic_write.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,7 +11,7 @@
 
 #include "frontend/errors.hpp"
 
-namespace safemotion::multistart {
+namespace safemotion {
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   std::string tmp = path + ".tmp-XXXXXX";
@@ -42,4 +42,4 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace safemotion::multistart
+}  // namespace safemotion
