@@ -64,13 +64,7 @@ Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
   // every batch, since it also makes the certificate of a classical plan.
   Json discretisation = Json::object();
   if (d.method == MethodKind::Classical) discretisation["grid"] = d.grid;
-  discretisation["intervals"] = d.intervals;
-  discretisation["form"] = d.form;
-  if (d.form == "taylor") discretisation["order"] = d.order;
-  if (d.tol > 0.0)
-    discretisation["tol"] = d.tol;
-  else
-    discretisation["splits"] = d.splits;
+  discretisation.update(planner::safe_discretisation_json(d));
   return {{"problem_file", options.problem_file},
           {"method", d.method == MethodKind::Safe ? "safe" : "classical"},
           {"cost", p.cost == CostKind::Time ? "time" : "energy"},

@@ -22,17 +22,10 @@ const char* cost_name(CostKind c) { return c == CostKind::Time ? "time" : "energ
 Json method_json(const Problem& p) {
   const Discretisation& d = p.discretisation;
   Json j = {{"name", method_name(d.method)}, {"cost", cost_name(p.cost)}};
-  if (d.method == MethodKind::Classical) {
+  if (d.method == MethodKind::Classical)
     j["grid"] = d.grid;
-  } else {
-    j["intervals"] = d.intervals;
-    j["form"] = d.form;
-    if (d.form == "taylor") j["order"] = d.order;
-    if (d.tol > 0.0)
-      j["tol"] = d.tol;
-    else
-      j["splits"] = d.splits;
-  }
+  else
+    j.update(safe_discretisation_json(d));
   if (p.cost == CostKind::Energy) j["quadrature_points"] = NlpSpec().quadrature_points;
   j["margin"] = p.solver.margin;
   j["margin_rule"] = "limit - margin * max(1, |limit|)";
@@ -69,6 +62,16 @@ Json solver_json(const PlanResult& r, const PlannerNlp& nlp, const IpoptSettings
 }
 
 }  // namespace
+
+Json safe_discretisation_json(const Discretisation& d) {
+  Json j = {{"intervals", d.intervals}, {"form", d.form}};
+  if (d.form == "taylor") j["order"] = d.order;
+  if (d.tol > 0.0)
+    j["tol"] = d.tol;
+  else
+    j["splits"] = d.splits;
+  return j;
+}
 
 PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOptions& options) {
   if (!mk.kernels) throw InternalError("plan: no kernels for the model");

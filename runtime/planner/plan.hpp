@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,11 @@ struct PlanResult {
 /// errors; solver failures are in the result.
 PlanResult plan(const Problem& problem, const ModelWithKernels& mk,
                 const PlanOptions& options = {});
+
+/// The safe discretisation of D as the trajectory document's method block spells it:
+/// intervals, form, order (Taylor form only), then tol (adaptive bisection) or splits. The
+/// method block of a safe plan and the multistart settings of every batch use it.
+nlohmann::ordered_json safe_discretisation_json(const Discretisation& d);
 
 /// Writes result.document to PATH atomically, with the URDF path made relative to PATH's
 /// directory. Throws UserError when there is no document or it cannot be written.
