@@ -46,7 +46,11 @@ std::string emit_derivative_kernel(const KernelSource& k) {
       partner[p.code[i].pair_slot] = i;
     }
 
-  std::string body;
+  // Local partials first, then the chain rule one input direction at a time: a direction's
+  // partials die at its Jacobian column, so few are live at once (node-major order spilled
+  // most of them to the stack).
+  std::string partials;
+  std::vector<std::string> direction(n_in);
   for (int i = 0; i < p.size(); ++i) {
     const Instruction& in = p.code[i];
     if (in.op == Op::Const) continue;
@@ -65,7 +69,7 @@ std::string emit_derivative_kernel(const KernelSource& k) {
         text = in.op == Op::Sin ? slot_name(partner[i]) : "-" + slot_name(partner[i]);
       if (!is_atom(text) && !(text[0] == '-' && is_atom(text.substr(1)))) {
         const std::string name = "p" + std::to_string(i) + (j == 0 ? "a" : "b");
-        body += "  const double " + name + " = " + text + ";\n";
+        partials += "  const double " + name + " = " + text + ";\n";
         text = name;
       }
       partial[j] = text;
@@ -80,7 +84,7 @@ std::string emit_derivative_kernel(const KernelSource& k) {
         continue;
       }
       const std::string name = "d" + std::to_string(i) + "_" + std::to_string(input);
-      body += "  const double " + name + " = " + expr + ";\n";
+      direction[input] += "  const double " + name + " = " + expr + ";\n";
       deriv[i][input] = name;
     }
   }
@@ -92,14 +96,26 @@ std::string emit_derivative_kernel(const KernelSource& k) {
        "_jacobian(const double* in, double* out, double* jacobian) {\n";
   s += "  using std::cos;\n  using std::sin;\n";
   s += value_statements(k, "double");
-  s += body;
+  s += partials;
   s += output_statements(k);
-  s += "  for (int i = 0; i < " + std::to_string(p.outputs.size() * n_in) +
-       "; ++i) jacobian[i] = 0.0;\n";
-  for (size_t o = 0; o < p.outputs.size(); ++o)
-    for (const auto& [input, d] : deriv[p.outputs[o].slot])
-      s += "  jacobian[" + std::to_string(o * n_in + input) + "] = " + (d == "1" ? "1.0" : d) +
-           ";  // d " + p.outputs[o].name + " / d " + p.inputs[input] + "\n";
+  const int n_out = static_cast<int>(p.outputs.size());
+  for (int input = 0; input < n_in; ++input) {
+    s += direction[input];
+    for (int o = 0; o < n_out; ++o) {
+      const auto d = deriv[p.outputs[o].slot].find(input);
+      if (d == deriv[p.outputs[o].slot].end()) continue;
+      s += "  jacobian[" + std::to_string(o * n_in + input) +
+           "] = " + (d->second == "1" ? "1.0" : d->second) + ";  // d " + p.outputs[o].name +
+           " / d " + p.inputs[input] + "\n";
+    }
+  }
+  // Structural zeros, one store each (zeroing the whole matrix first, or std::fill_n, costs
+  // `rep stos` start-ups: a tenth of the kernel).
+  for (int o = 0; o < n_out; ++o)
+    for (int input = 0; input < n_in; ++input)
+      if (!deriv[p.outputs[o].slot].count(input))
+        s += "  jacobian[" + std::to_string(o * n_in + input) + "] = 0.0;  // d " +
+             p.outputs[o].name + " / d " + p.inputs[input] + "\n";
   s += "}\n";
   return s;
 }
