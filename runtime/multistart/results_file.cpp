@@ -12,6 +12,7 @@
 
 #include "frontend/errors.hpp"
 #include "runtime/atomic_write.hpp"
+#include "runtime/multistart/write_all.hpp"
 
 namespace safemotion::multistart {
 namespace {
@@ -163,13 +164,7 @@ ResultsWriter::~ResultsWriter() {
 
 void ResultsWriter::append(const RunRecord& record) {
   const std::string line = csv_row(record) + "\n";
-  std::size_t done = 0;
-  while (done < line.size()) {
-    const ssize_t wrote = ::write(fd_, line.data() + done, line.size() - done);
-    if (wrote < 0 && errno == EINTR) continue;
-    if (wrote < 0) fail_io(path_, "cannot append a run");
-    done += static_cast<std::size_t>(wrote);
-  }
+  if (!write_all(fd_, line.data(), line.size())) fail_io(path_, "cannot append a run");
   ++appended_;
 }
 

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "frontend/errors.hpp"
+#include "runtime/multistart/write_all.hpp"
 
 namespace safemotion::multistart {
 namespace {
@@ -44,18 +45,6 @@ class SignalGuard {
   struct sigaction old_[4];
 };
 
-bool write_exact(int fd, const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::write(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 bool read_exact(int fd, void* data, std::size_t size) {
   char* p = static_cast<char*>(data);
   while (size > 0) {
@@ -73,7 +62,7 @@ bool write_frame(int fd, char kind, const std::string& payload) {
   std::string frame(5, kind);
   const std::uint32_t size = static_cast<std::uint32_t>(payload.size());
   std::memcpy(&frame[1], &size, 4);
-  return write_exact(fd, (frame + payload).data(), frame.size() + payload.size());
+  return write_all(fd, (frame + payload).data(), frame.size() + payload.size());
 }
 
 bool read_frame(int fd, char& kind, std::string& payload) {
@@ -223,7 +212,7 @@ class Pool {
       if (attempt == 3) throw InternalError("multistart: worker processes die before any job");
       if (w.pid < 0) spawn(w);
       const std::uint64_t seed = pending_.front();
-      if (write_exact(w.seed_fd, &seed, sizeof seed)) {
+      if (write_all(w.seed_fd, &seed, sizeof seed)) {
         pending_.pop_front();
         w.seed = seed;
         return;
