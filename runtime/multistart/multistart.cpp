@@ -127,6 +127,7 @@ int run_multistart(const Problem& problem, const ModelWithKernels& mk,
     keep(r);
   };
   callbacks.on_tick = [&] { progress.tick(); };
+  callbacks.parent_only_fds = {writer.fd()};
 
   out.flush();
   err.flush();

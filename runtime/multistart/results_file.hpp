@@ -48,6 +48,8 @@ class ResultsWriter {
 
   /// What the file held when it was opened (empty for a new file).
   const ResultsContent& existing() const { return existing_; }
+  /// The open (and locked) file, for the worker processes to close (worker_pool.hpp).
+  int fd() const { return fd_; }
   /// Appends RECORD as one complete line, written with one write() (no user-space buffer).
   void append(const RunRecord& record);
   /// Removes the file again when this writer created it and nothing was appended (an input

@@ -1,5 +1,6 @@
 #include "runtime/multistart/worker_pool.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -24,7 +25,9 @@ void remember_signal(int signal) { g_signal = signal; }
 const int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 // For the pool's lifetime: SIGINT, SIGTERM and SIGHUP only set g_signal (without SA_RESTART, so
-// poll returns), and SIGPIPE is ignored (a worker that died shows as EPIPE, not as our death).
+// poll returns), SIGPIPE is ignored (a worker that died shows as EPIPE, not as our death), and
+// SIGCHLD is the default (a parent started with it ignored, or with SA_NOCLDWAIT, would have its
+// workers reaped by the kernel: waitpid would fail and their wait status be lost).
 class SignalGuard {
  public:
   SignalGuard() {
@@ -35,14 +38,17 @@ class SignalGuard {
     for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &sa, &old_[i]);
     sa.sa_handler = SIG_IGN;
     sigaction(SIGPIPE, &sa, &old_[3]);
+    sa.sa_handler = SIG_DFL;
+    sigaction(SIGCHLD, &sa, &old_[4]);
   }
   ~SignalGuard() {
     for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &old_[i], nullptr);
     sigaction(SIGPIPE, &old_[3], nullptr);
+    sigaction(SIGCHLD, &old_[4], nullptr);
   }
 
  private:
-  struct sigaction old_[4];
+  struct sigaction old_[5];
 };
 
 bool read_exact(int fd, void* data, std::size_t size) {
@@ -155,9 +161,10 @@ class Pool {
 
  private:
   void spawn(Worker& w) {
+    // Close-on-exec: a job that starts a program (a compiler, say) does not pass them on.
     int seeds[2], replies[2];
-    if (::pipe(seeds) != 0) throw_system("cannot create a pipe");
-    if (::pipe(replies) != 0) {
+    if (::pipe2(seeds, O_CLOEXEC) != 0) throw_system("cannot create a pipe");
+    if (::pipe2(replies, O_CLOEXEC) != 0) {
       ::close(seeds[0]);
       ::close(seeds[1]);
       throw_system("cannot create a pipe");
@@ -169,10 +176,12 @@ class Pool {
       throw_system("cannot start a worker process");
     }
     if (pid == 0) {
-      // Only its own two ends: another worker holding a seed pipe would hide its EOF.
+      // Only its own two ends: another worker holding a seed pipe would hide its EOF. Nor the
+      // descriptors the parent keeps for itself (the results file and its lock).
       for (const Worker& other : workers_)
         for (int fd : {other.seed_fd, other.reply_fd})
           if (fd >= 0) ::close(fd);
+      for (int fd : cb_.parent_only_fds) ::close(fd);
       ::close(seeds[1]);
       ::close(replies[0]);
       worker_main(seeds[0], replies[1], parent, cb_);

@@ -28,6 +28,9 @@ struct PoolCallbacks {
   std::function<void(std::uint64_t seed, const std::string& what)> on_crash;
   /// Runs in the parent after each reply and about four times a second.
   std::function<void()> on_tick;
+  /// Descriptors the parent keeps open that workers must not hold (the results file, whose
+  /// lock a worker would otherwise share): each worker closes them as soon as it is forked.
+  std::vector<int> parent_only_fds;
 };
 
 /// Runs the job for every seed of SEEDS (in this order) on WORKERS processes. Returns 0 when all

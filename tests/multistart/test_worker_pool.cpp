@@ -1,10 +1,13 @@
 // The worker processes: every seed answered once, jobs really run in other processes, a worker
 // that dies is reported and replaced (one killed from outside is retried once), an input error
-// ends the pool, and a signal stops it with no worker left behind.
+// ends the pool, workers are reaped even when the parent ignored SIGCHLD and do not hold the
+// parent's own descriptors, and a signal stops it with no worker left behind.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <fstream>
 #include <map>
@@ -132,6 +135,63 @@ TEST(WorkerPool, AnotherExceptionInAJobIsAnInternalError) {
   } catch (const InternalError& e) {
     EXPECT_STREQ(e.what(), "bad_alloc in seed 3");
   }
+  expect_no_children();
+}
+
+// In a child process that ignores SIGCHLD (as a parent may leave it to its children): the pool
+// still gets its workers' wait status (a worker that exits 7 is reported as such), and SIGCHLD
+// is ignored again afterwards. The child's exit status says what went wrong.
+TEST(WorkerPool, WorkersAreReapedWhenTheParentIgnoresSigchld) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGCHLD, SIG_IGN);
+    std::map<std::uint64_t, std::string> crashed;
+    int replies = 0;
+    PoolCallbacks cb;
+    cb.job = [](std::uint64_t seed) -> std::string {
+      if (seed == 2) ::_exit(7);
+      return "ok";
+    };
+    cb.on_reply = [&](std::uint64_t, const std::string&) { ++replies; };
+    cb.on_crash = [&](std::uint64_t seed, const std::string& what) { crashed[seed] = what; };
+    cb.on_tick = [] {};
+    if (run_worker_pool(seeds(1, 4), 2, cb) != 0) ::_exit(11);
+    if (replies != 3 || crashed.size() != 1) ::_exit(12);
+    if (crashed[2] != "exit status 7") ::_exit(13);  // what waitpid reports, not "failed"
+    struct sigaction now {};
+    ::sigaction(SIGCHLD, nullptr, &now);
+    ::_exit(now.sa_handler == SIG_IGN ? 0 : 14);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "status " << status;
+  EXPECT_EQ(WEXITSTATUS(status), 0)
+      << "11: interrupted, 12: replies or crashes missing, 13: the crash's exit status lost, "
+         "14: SIGCHLD not restored";
+  expect_no_children();
+}
+
+TEST(WorkerPool, WorkersDoNotHoldTheParentsOwnDescriptors) {
+  const TempDir dir;
+  const int kept = ::open((dir.path + "/results.csv").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(kept, 0);
+  std::map<std::uint64_t, std::string> replies;
+  PoolCallbacks cb;
+  cb.job = [kept](std::uint64_t) -> std::string {
+    return ::fcntl(kept, F_GETFD) == -1 && errno == EBADF ? "closed" : "open";
+  };
+  cb.on_reply = [&](std::uint64_t seed, const std::string& reply) { replies[seed] = reply; };
+  cb.on_crash = [](std::uint64_t seed, const std::string& what) {
+    ADD_FAILURE() << "seed " << seed << ": " << what;
+  };
+  cb.on_tick = [] {};
+  cb.parent_only_fds = {kept};
+  EXPECT_EQ(run_worker_pool(seeds(1, 3), 2, cb), 0);
+  EXPECT_EQ(replies,
+            (std::map<std::uint64_t, std::string>{{1, "closed"}, {2, "closed"}, {3, "closed"}}));
+  EXPECT_EQ(::fcntl(kept, F_GETFD), FD_CLOEXEC);  // still open in the parent
+  ::close(kept);
   expect_no_children();
 }
 
