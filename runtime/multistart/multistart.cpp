@@ -22,15 +22,35 @@ using Json = nlohmann::ordered_json;
 
 // The child's side of a run: one plan() (the only place Ipopt is touched), as a CSV line.
 std::string run_one(Problem problem, std::uint64_t seed, const ModelWithKernels& mk,
-                    int dense_samples) {
+                    int dense_samples, const PlanRunner& plan) {
   problem.seed = seed;
   planner::PlanOptions options;
   options.dense_samples = dense_samples;
   const auto start = std::chrono::steady_clock::now();
-  const planner::PlanResult result = planner::plan(problem, mk, options);
+  const planner::PlanResult result = plan(problem, mk, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return csv_row(record_from_plan(problem, result, seconds));
+}
+
+// An exception's message as a status: one line of at most kLength bytes (cut at a character).
+std::string error_status(const std::string& what) {
+  constexpr std::size_t kLength = 120;
+  std::string text;
+  for (char c : what) {
+    const bool blank = static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == ' ';
+    if (!blank)
+      text += c;
+    else if (!text.empty() && text.back() != ' ')
+      text += ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (text.size() > kLength) {
+    std::size_t cut = kLength;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) --cut;
+    text = text.substr(0, cut) + "...";
+  }
+  return "error: " + (text.empty() ? std::string("(no message)") : text);
 }
 
 Summary write_summary(const std::vector<RunRecord>& records, double resolution,
@@ -84,7 +104,7 @@ Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
 
 int run_multistart(const Problem& problem, const ModelWithKernels& mk,
                    const MultistartOptions& options, std::ostream& out, std::ostream& err,
-                   bool err_terminal) {
+                   bool err_terminal, const PlanRunner& plan) {
   const Json settings = multistart_settings(problem, mk, options);
   ResultsWriter writer(options.results, settings);
   if (writer.existing().discarded_partial_line)
@@ -111,20 +131,26 @@ int run_multistart(const Problem& problem, const ModelWithKernels& mk,
     records.push_back(r);
     progress.finished(!r.succeeded());
   };
-  PoolCallbacks callbacks;
-  callbacks.job = [&](std::uint64_t seed) {
-    return run_one(problem, seed, mk, options.dense_samples);
-  };
-  callbacks.on_reply = [&](std::uint64_t, const std::string& line) {
-    keep(parse_csv_row(line, "(a worker's reply)", 0));
-  };
-  callbacks.on_crash = [&](std::uint64_t seed, const std::string& what) {
+  auto keep_without_result = [&](std::uint64_t seed, const std::string& status) {
     RunRecord r;
     r.seed = seed;
     r.method = method;
     r.cost_function = cost;
-    r.status = "crashed: " + what;
+    r.status = status;
     keep(r);
+  };
+  PoolCallbacks callbacks;
+  callbacks.job = [&](std::uint64_t seed) {
+    return run_one(problem, seed, mk, options.dense_samples, plan);
+  };
+  callbacks.on_reply = [&](std::uint64_t, const std::string& line) {
+    keep(parse_csv_row(line, "(a worker's reply)", 0));
+  };
+  callbacks.on_error = [&](std::uint64_t seed, const std::string& what) {
+    keep_without_result(seed, error_status(what));
+  };
+  callbacks.on_crash = [&](std::uint64_t seed, const std::string& what) {
+    keep_without_result(seed, "crashed: " + what);
   };
   callbacks.on_tick = [&] { progress.tick(); };
   callbacks.parent_only_fds = {writer.fd()};

@@ -5,15 +5,18 @@
 //
 // Seeds: run i (0 <= i < N) uses the problem's seed + i (the problem file's `seed`, or --seed).
 // A seed already in the CSV is not run again, so the same command resumes an interrupted batch;
-// a larger N extends it.
+// a larger N extends it. A run that throws (an exception other than an input error) is recorded
+// with status "error: <message>" and is not run again.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
 
 #include "runtime/model_kernels.hpp"
+#include "runtime/planner/plan.hpp"
 #include "runtime/problem.hpp"
 
 namespace safemotion::multistart {
@@ -33,11 +36,15 @@ struct MultistartOptions {
 nlohmann::ordered_json multistart_settings(const Problem& problem, const ModelWithKernels& mk,
                                            const MultistartOptions& options);
 
+/// What a worker runs for each seed: planner::plan (a test may pass another).
+using PlanRunner = std::function<planner::PlanResult(const Problem&, const ModelWithKernels&,
+                                                     const planner::PlanOptions&)>;
+
 /// Runs the batch; progress on ERR (a bar when ERR_TERMINAL), the summary on OUT. Returns 0 when
 /// every run is in the CSV, 128 + the signal when interrupted (what it finished is kept).
 int run_multistart(const Problem& problem, const ModelWithKernels& mk,
                    const MultistartOptions& options, std::ostream& out, std::ostream& err,
-                   bool err_terminal);
+                   bool err_terminal, const PlanRunner& plan = planner::plan);
 
 /// `--summary-only`: summarises every run in RESULTS (after checking its settings against
 /// EXPECTED when given), prints the summary on OUT and writes it beside RESULTS.

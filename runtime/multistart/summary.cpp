@@ -12,9 +12,9 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 const char* const kFailureDefinition =
-    "the solver did not converge (converged 0: infeasible, max_iterations, failed: ..., crashed: "
-    "...), or a safe plan converged but is not certified (status not_certified); the runs "
-    "`safeplan plan` would exit 1 for";
+    "the solver did not converge (converged 0: infeasible, max_iterations, failed: ..., error: "
+    "..., crashed: ...), or a safe plan converged but is not certified (status not_certified); "
+    "the runs `safeplan plan` would exit 1 for";
 const char* const kClustering =
     "costs of the runs that did not fail, sorted; a cluster starts at its lowest cost c0 and holds "
     "every cost c <= c0 + resolution * |c0|; shares are of all runs";

@@ -1,10 +1,10 @@
 // The summary of a multi-start batch, like the paper's Tables II-V (docs/MULTISTART.md):
 //
 //  - failure: a run whose solver did not converge (column converged 0: infeasible,
-//    max_iterations, failed: ..., crashed: ...) or, for the safe method, whose certificate does
-//    not hold (status not_certified). This is the run `safeplan plan` would exit 1 for. A
-//    converged status (solved, solved_to_acceptable_level, solved_stalled) is the planner's
-//    verdict, recorded in the CSV, not a list kept here.
+//    max_iterations, failed: ..., error: ..., crashed: ...) or, for the safe method, whose
+//    certificate does not hold (status not_certified). This is the run `safeplan plan` would
+//    exit 1 for. A converged status (solved, solved_to_acceptable_level, solved_stalled) is the
+//    planner's verdict, recorded in the CSV, not a list kept here.
 //  - clusters: the costs of the other runs, sorted; a cluster starts at its lowest cost c0 and
 //    holds every cost c <= c0 + resolution * |c0| (relative resolution, 1e-3 by default), so no
 //    cluster is wider than the resolution however the costs are spread. Each cluster's share

@@ -63,7 +63,7 @@ bool read_exact(int fd, void* data, std::size_t size) {
   return true;
 }
 
-// A reply: kind 'R' (the job's result), 'U' (a UserError's message) or 'I' (an internal error's).
+// A reply: kind 'R' (the job's result), 'U' (a UserError's message) or 'E' (another exception's).
 bool write_frame(int fd, char kind, const std::string& payload) {
   std::string frame(5, kind);
   const std::uint32_t size = static_cast<std::uint32_t>(payload.size());
@@ -99,11 +99,11 @@ bool read_frame(int fd, char& kind, std::string& payload) {
       kind = 'U';
       payload = e.what();
     } catch (const std::exception& e) {
-      kind = 'I';
+      kind = 'E';
       payload = e.what();
     } catch (...) {
-      kind = 'I';
-      payload = "a worker's job threw something that is not an exception";
+      kind = 'E';
+      payload = "the job threw something that is not a std::exception";
     }
     if (!write_frame(reply_fd, kind, payload)) ::_exit(1);
   }
@@ -238,8 +238,12 @@ class Pool {
     if (read_frame(w.reply_fd, kind, payload)) {
       w.seed.reset();
       if (kind == 'U') throw UserError(payload);
-      if (kind != 'R') throw InternalError(payload);
-      cb_.on_reply(seed, payload);
+      if (kind == 'E')
+        cb_.on_error(seed, payload);
+      else if (kind == 'R')
+        cb_.on_reply(seed, payload);
+      else
+        throw InternalError("multistart: a worker's reply of unknown kind " + std::to_string(kind));
     } else {
       const int status = stop(w, 0);
       if (g_signal) return;

@@ -18,11 +18,15 @@
 namespace safemotion::multistart {
 
 struct PoolCallbacks {
-  /// Runs in a worker: the reply for SEED. A UserError or any other exception it throws ends the
-  /// whole pool, rethrown in the parent as UserError or InternalError with its message.
+  /// Runs in a worker: the reply for SEED. A UserError it throws (an input error, the same for
+  /// every seed) ends the whole pool, rethrown in the parent with its message; any other
+  /// exception is that seed's outcome, passed to on_error, and the pool goes on.
   std::function<std::string(std::uint64_t seed)> job;
   /// Runs in the parent, for each reply in the order they arrive.
   std::function<void(std::uint64_t seed, const std::string& reply)> on_reply;
+  /// Runs in the parent when the job for SEED threw an exception other than UserError (WHAT: its
+  /// what()); the seed is not retried.
+  std::function<void(std::uint64_t seed, const std::string& what)> on_error;
   /// Runs in the parent when a worker died while running SEED (WHAT: "signal 11 (Segmentation
   /// fault)", "exit status 1"); the seed is not retried.
   std::function<void(std::uint64_t seed, const std::string& what)> on_crash;

@@ -1,12 +1,14 @@
 // The worker processes: every seed answered once, jobs really run in other processes, a worker
 // that dies is reported and replaced (one killed from outside is retried once), an input error
-// ends the pool, workers are reaped even when the parent ignored SIGCHLD and do not hold the
-// parent's own descriptors, and a signal stops it with no worker left behind.
+// ends the pool while another exception is only its seed's error, workers are reaped even when
+// the parent ignored SIGCHLD and do not hold the parent's own descriptors, and a signal stops it
+// with no worker left behind.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <fstream>
@@ -67,6 +69,9 @@ TEST(WorkerPool, AWorkerThatDiesIsReportedAndReplaced) {
     return "ok";
   };
   cb.on_reply = [&](std::uint64_t seed, const std::string&) { answered.push_back(seed); };
+  cb.on_error = [](std::uint64_t seed, const std::string& what) {
+    ADD_FAILURE() << "seed " << seed << ": " << what;
+  };
   cb.on_crash = [&](std::uint64_t seed, const std::string& what) { crashed[seed] = what; };
   cb.on_tick = [] {};
   EXPECT_EQ(run_worker_pool(seeds(1, 6), 2, cb), 0);
@@ -120,21 +125,31 @@ TEST(WorkerPool, AUserErrorInAJobEndsThePool) {
   expect_no_children();
 }
 
-TEST(WorkerPool, AnotherExceptionInAJobIsAnInternalError) {
+TEST(WorkerPool, AnotherExceptionInAJobIsThatSeedsErrorAndThePoolGoesOn) {
+  std::vector<std::uint64_t> answered;
+  std::map<std::uint64_t, std::string> errors;
   PoolCallbacks cb;
   cb.job = [](std::uint64_t seed) -> std::string {
     if (seed == 3) throw std::runtime_error("bad_alloc in seed 3");
+    if (seed == 5) throw InternalError("an internal error in seed 5");
+    if (seed == 6) throw 6;
     return "ok";
   };
-  cb.on_reply = [](std::uint64_t, const std::string&) {};
-  cb.on_crash = [](std::uint64_t, const std::string&) {};
+  cb.on_reply = [&](std::uint64_t seed, const std::string&) { answered.push_back(seed); };
+  cb.on_error = [&](std::uint64_t seed, const std::string& what) {
+    EXPECT_TRUE(errors.emplace(seed, what).second) << "seed " << seed << " twice";
+  };
+  cb.on_crash = [](std::uint64_t seed, const std::string& what) {
+    ADD_FAILURE() << "seed " << seed << ": " << what;
+  };
   cb.on_tick = [] {};
-  try {
-    run_worker_pool(seeds(1, 4), 2, cb);
-    ADD_FAILURE() << "no InternalError";
-  } catch (const InternalError& e) {
-    EXPECT_STREQ(e.what(), "bad_alloc in seed 3");
-  }
+  EXPECT_EQ(run_worker_pool(seeds(1, 8), 2, cb), 0);
+  std::sort(answered.begin(), answered.end());
+  EXPECT_EQ(answered, (std::vector<std::uint64_t>{1, 2, 4, 7, 8}));
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_EQ(errors[3], "bad_alloc in seed 3");
+  EXPECT_EQ(errors[5], "an internal error in seed 5");
+  EXPECT_NE(errors[6].find("not a std::exception"), std::string::npos) << errors[6];
   expect_no_children();
 }
 
@@ -154,6 +169,7 @@ TEST(WorkerPool, WorkersAreReapedWhenTheParentIgnoresSigchld) {
       return "ok";
     };
     cb.on_reply = [&](std::uint64_t, const std::string&) { ++replies; };
+    cb.on_error = [](std::uint64_t, const std::string&) { ::_exit(10); };
     cb.on_crash = [&](std::uint64_t seed, const std::string& what) { crashed[seed] = what; };
     cb.on_tick = [] {};
     if (run_worker_pool(seeds(1, 4), 2, cb) != 0) ::_exit(11);
@@ -182,6 +198,9 @@ TEST(WorkerPool, WorkersDoNotHoldTheParentsOwnDescriptors) {
     return ::fcntl(kept, F_GETFD) == -1 && errno == EBADF ? "closed" : "open";
   };
   cb.on_reply = [&](std::uint64_t seed, const std::string& reply) { replies[seed] = reply; };
+  cb.on_error = [](std::uint64_t seed, const std::string& what) {
+    ADD_FAILURE() << "seed " << seed << ": " << what;
+  };
   cb.on_crash = [](std::uint64_t seed, const std::string& what) {
     ADD_FAILURE() << "seed " << seed << ": " << what;
   };
