@@ -114,14 +114,27 @@ int run_multistart(const Problem& problem, const ModelWithKernels& mk,
   std::set<std::uint64_t> wanted;
   for (long i = 0; i < options.runs; ++i)
     wanted.insert(problem.seed + static_cast<std::uint64_t>(i));
-  std::vector<RunRecord> records;  // the batch's runs: those found in the file, then the new ones
-  for (const RunRecord& r : writer.existing().records)
-    if (wanted.erase(r.seed)) records.push_back(r);
+  // The batch's runs: those found in the file, then the new ones. A seed whose latest run
+  // crashed is run again (its new line supersedes the crashed one).
+  std::vector<RunRecord> records;
+  long crashed_again = 0;
+  for (const RunRecord& r : writer.existing().records) {
+    if (!wanted.count(r.seed)) continue;
+    if (r.crashed()) {
+      ++crashed_again;
+      continue;
+    }
+    wanted.erase(r.seed);
+    records.push_back(r);
+  }
   const std::vector<std::uint64_t> seeds(wanted.begin(), wanted.end());
   const long already = static_cast<long>(records.size());
-  if (already > 0)
+  if (already > 0 || crashed_again > 0)
     err << "multistart: " << already << " of the " << options.runs << " runs are in "
-        << options.results << " already; running the other " << seeds.size() << "\n";
+        << options.results << " already; running the other " << seeds.size()
+        << (crashed_again > 0 ? " (" + std::to_string(crashed_again) + " of them again: crashed)"
+                              : std::string())
+        << "\n";
 
   const std::string method = settings["method"];
   const std::string cost = settings["cost"];

@@ -5,8 +5,9 @@
 //
 // Seeds: run i (0 <= i < N) uses the problem's seed + i (the problem file's `seed`, or --seed).
 // A seed already in the CSV is not run again, so the same command resumes an interrupted batch;
-// a larger N extends it. A run that throws (an exception other than an input error) is recorded
-// with status "error: <message>" and is not run again.
+// a larger N extends it. A seed whose run crashed (the worker died) is the exception: a resume
+// runs it again, and the new line supersedes the crashed one. A run that throws (an exception
+// other than an input error) is recorded with status "error: <message>" and is not run again.
 #pragma once
 
 #include <functional>

@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
-#include <set>
 
 #include "frontend/errors.hpp"
 #include "runtime/atomic_write.hpp"
@@ -41,7 +40,7 @@ std::string read_all(int fd, const std::string& path) {
 ResultsContent parse_results(const std::string& text, const std::string& path) {
   ResultsContent c;
   const std::string prefix = std::string("# ") + kResultsFormat + " ";
-  std::set<std::uint64_t> seeds;
+  std::map<std::uint64_t, std::size_t> row_of_seed;  // index in c.records
   std::size_t at = 0;
   for (long line_number = 1;; ++line_number) {
     const std::size_t end = text.find('\n', at);
@@ -72,11 +71,18 @@ ResultsContent parse_results(const std::string& text, const std::string& path) {
                      "the file was written by another version of safeplan; choose another -o"));
     } else if (!line.empty() && line[0] != '#') {
       RunRecord r = parse_csv_row(line, path, line_number);
-      if (!seeds.insert(r.seed).second)
-        throw UserError(describe(path, "line " + std::to_string(line_number), "each seed once",
+      const auto [it, first] = row_of_seed.emplace(r.seed, c.records.size());
+      if (first) {
+        c.records.push_back(std::move(r));
+      } else if (c.records[it->second].crashed()) {
+        c.records[it->second] = std::move(r);  // a resume ran the crashed seed again
+        ++c.superseded;
+      } else {
+        throw UserError(describe(path, "line " + std::to_string(line_number),
+                                 "each seed once (again only after a crashed run)",
                                  "seed " + std::to_string(r.seed) + " again",
                                  "remove one of its lines"));
-      c.records.push_back(std::move(r));
+      }
     }
   }
 }

@@ -5,9 +5,11 @@
 //   seed,method,cost_function,status,...                           <- run_record.hpp's columns
 //   1,safe,time,solved,...                                          <- one line per run
 //
-// Lines starting with '#' are comments for CSV readers (pandas: comment='#'). A last line
-// without its newline is what an interrupted write leaves: it is discarded (and cut off before
-// the file is appended to). Anything else malformed is a user error naming the line.
+// A seed has one line, or more when its earlier runs crashed (a resume runs a crashed seed
+// again): the latest line is the seed's run. Lines starting with '#' are comments for CSV readers
+// (pandas: comment='#'). A last line without its newline is what an interrupted write leaves: it is
+// discarded (and cut off before the file is appended to). Anything else malformed is a user error
+// naming the line.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -22,7 +24,8 @@ inline constexpr const char* kResultsFormat = "safemotion-multistart/1";
 
 struct ResultsContent {
   nlohmann::ordered_json settings;  // from the first line
-  std::vector<RunRecord> records;   // in file order; no seed twice
+  std::vector<RunRecord> records;   // one per seed, its latest line; in order of first lines
+  long superseded = 0;              // crashed lines a later line of the same seed replaces
   std::size_t complete_bytes = 0;   // up to the end of the last complete line
   bool discarded_partial_line = false;
 };

@@ -44,6 +44,9 @@ struct RunRecord {
   /// Converged and, for a safe plan, certified: `safeplan plan` would exit 0. Every other run is
   /// a failure.
   bool succeeded() const;
+  /// The worker died during the run (status crashed: ...): no solve time, and a resume runs the
+  /// seed again.
+  bool crashed() const { return status.rfind("crashed", 0) == 0; }
   /// A converged run whose dense check found a sample above a limit.
   bool dense_violation() const { return worst_violation && *worst_violation > 0.0; }
 };

@@ -27,9 +27,6 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted[i] + (at - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
 }
 
-// A worker that died has no solve time to report.
-bool crashed(const RunRecord& r) { return r.status.rfind("crashed", 0) == 0; }
-
 double percent(long part, long whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
 
 std::string format(const char* f, double v) {
@@ -74,7 +71,7 @@ Summary summarise(const std::vector<RunRecord>& records, double resolution) {
   std::vector<const RunRecord*> good;
   std::vector<double> solve;
   for (const RunRecord& r : records) {
-    if (!crashed(r)) solve.push_back(r.solve_seconds);
+    if (!r.crashed()) solve.push_back(r.solve_seconds);  // a worker that died has no solve time
     s.run_seconds_total += r.run_seconds;
     if (r.converged()) {
       ++s.converged;

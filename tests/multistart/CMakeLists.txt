@@ -1,10 +1,12 @@
 # safeplan multistart: the results CSV and its resume rules, the summary, the worker processes,
-# and the command end to end on the paper's 5 cm step (a few runs on two workers).
+# a batch whose runs throw or crash (a stand-in planner), and the command end to end on the
+# paper's 5 cm step (a few runs on two workers).
 add_executable(test_multistart
   test_results_file.cpp
   test_summary.cpp
   test_worker_pool.cpp
   test_multistart_command.cpp
+  test_multistart_runs.cpp
 )
 target_include_directories(test_multistart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_multistart PRIVATE safemotion_multistart GTest::gtest_main)

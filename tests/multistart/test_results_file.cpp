@@ -156,6 +156,29 @@ TEST(ResultsFile, RejectsFilesThatAreNotResults) {
   EXPECT_NE(error_of([&] { read_results(path); }).find("line 3"), std::string::npos);
 }
 
+TEST(ResultsFile, ACrashedRowIsSupersededByALaterRowOfItsSeed) {
+  const TempDir dir;
+  const std::string path = dir.path + "/r.csv";
+  const Json settings = {{"method", "classical"}};
+  RunRecord crashed = sample_record(2);
+  crashed.status = "crashed: signal 11 (Segmentation fault)";
+  crashed.solver_converged = false;
+  crashed.cost.reset();
+  write_text(path, header(settings) + csv_row(sample_record(1)) + "\n" + csv_row(crashed) + "\n" +
+                       csv_row(crashed) + "\n" + csv_row(sample_record(3)) + "\n" +
+                       csv_row(sample_record(2)) + "\n");
+  const ResultsContent c = read_results(path);
+  EXPECT_EQ(c.superseded, 2);
+  ASSERT_EQ(c.records.size(), 3u);  // each seed once: its latest row, where its first row was
+  expect_same(c.records[0], sample_record(1));
+  expect_same(c.records[1], sample_record(2));
+  expect_same(c.records[2], sample_record(3));
+  // A row that did not crash is final: another row of its seed is an error.
+  write_text(path, header(settings) + csv_row(sample_record(2)) + "\n" + csv_row(crashed) + "\n");
+  EXPECT_NE(error_of([&] { read_results(path); }).find("line 4: expected each seed once"),
+            std::string::npos);
+}
+
 TEST(ResultsFile, DifferentSettingsAreNamed) {
   const Json found = {{"method", "safe"}, {"discretisation", {{"splits", 128}, {"grid", 15}}}};
   const Json wanted = {{"method", "classical"}, {"discretisation", {{"splits", 64}, {"grid", 15}}}};
