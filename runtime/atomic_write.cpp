@@ -13,6 +13,22 @@
 
 namespace safemotion {
 
+bool write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    if (n == 0) {
+      errno = EIO;
+      return false;
+    }
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   std::string tmp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(tmp.data());
@@ -21,17 +37,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
         describe(path, "(file)", "a writable location",
                  std::string("cannot create a temporary file: ") + std::strerror(errno)));
   int error = ::fchmod(fd, 0644) == 0 ? 0 : errno;  // mkstemp creates 0600
-  const char* data = text.data();
-  std::size_t left = text.size();
-  while (error == 0 && left > 0) {
-    const ssize_t wrote = ::write(fd, data, left);
-    if (wrote < 0) {
-      if (errno != EINTR) error = errno;
-      continue;
-    }
-    data += wrote;
-    left -= static_cast<std::size_t>(wrote);
-  }
+  if (error == 0 && !write_all(fd, text.data(), text.size())) error = errno;
   if (error == 0 && ::fsync(fd) != 0) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;

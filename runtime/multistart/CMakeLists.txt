@@ -7,6 +7,5 @@ add_library(safemotion_multistart
   progress.cpp
   summary.cpp
   multistart.cpp
-  write_all.cpp
 )
 target_link_libraries(safemotion_multistart PUBLIC safemotion_planner)

@@ -98,6 +98,7 @@ Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
           {"solver",
            {{"tol", p.solver.tol},
             {"max_iterations", p.solver.max_iterations},
+            {"restarts", p.solver.restarts},
             {"margin", p.solver.margin}}},
           {"dense_samples", options.dense_samples}};
 }

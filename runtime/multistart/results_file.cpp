@@ -11,7 +11,6 @@
 
 #include "frontend/errors.hpp"
 #include "runtime/atomic_write.hpp"
-#include "runtime/multistart/write_all.hpp"
 
 namespace safemotion::multistart {
 namespace {

@@ -14,7 +14,7 @@
 #include <optional>
 
 #include "frontend/errors.hpp"
-#include "runtime/multistart/write_all.hpp"
+#include "runtime/atomic_write.hpp"
 
 namespace safemotion::multistart {
 namespace {
