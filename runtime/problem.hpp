@@ -41,6 +41,7 @@ struct Discretisation {
 struct SolverSettings {
   double tol = 1e-8;         // Ipopt tol
   int max_iterations = 500;  // Ipopt max_iter
+  int restarts = 1;          // IpoptSettings::restarts: new starts after Ipopt gives up
   double margin = 1e-6;      // limits are tightened by this much while planning (relative to
                              // each limit's scale), so the certificate holds with no tolerance
 };

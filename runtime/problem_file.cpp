@@ -491,11 +491,12 @@ void parse_discretisation(const Reader& r, const Value& v, Discretisation& d) {
 }
 
 void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
-  const Block b(r, v, {"tol", "max_iterations", "margin"});
+  const Block b(r, v, {"tol", "max_iterations", "restarts", "margin"});
   if (const Value* x = b.find("tol")) {
     s.tol = r.number_where(*x, "a number > 0", [](double t) { return t > 0.0; });
   }
   if (const Value* x = b.find("max_iterations")) s.max_iterations = r.integer(*x, 1);
+  if (const Value* x = b.find("restarts")) s.restarts = r.integer(*x, 0);
   if (const Value* x = b.find("margin")) {
     s.margin = r.number_where(*x, "a number >= 0", [](double m) { return m >= 0.0; });
   }

@@ -14,7 +14,7 @@
 //   cost:           time | energy
 //   discretisation: { method: classical | safe, grid: >= 2, intervals: >= 1, splits: >= 1,
 //                     form: natural | centered | taylor, order: 1..4, tol: >= 0 }
-//   solver:         { tol: > 0, max_iterations: >= 1, margin: >= 0 }
+//   solver:         { tol: > 0, max_iterations: >= 1, restarts: >= 0, margin: >= 0 }
 //   seed:           NON-NEGATIVE INTEGER
 //
 // Only `model` is required; every other key and sub-key is optional and defaults to the field's

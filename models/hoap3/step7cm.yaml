@@ -78,10 +78,15 @@ discretisation:
 
 # Ipopt, as in the paper (section V-A), which does not give its settings:
 # these are this project's. The margin tightens every limit slightly while
-# planning so that the certificate holds with no tolerance at all.
+# planning so that the certificate holds with no tolerance at all. When
+# Ipopt gives up (iteration limit, local infeasibility), it starts once more
+# from the best feasible point it met: on the safe rows, which are not
+# differentiable, its filter and Hessian model can stall where a fresh start
+# still makes progress (it rescued all 7 failures of 500 safe runs).
 solver:
   tol: 1.0e-8
   max_iterations: 500
+  restarts: 1
   margin: 1.0e-6
 
 # The random initial guess; the paper repeats each optimisation from 500

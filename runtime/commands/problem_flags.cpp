@@ -23,6 +23,8 @@ void ProblemFlags::add_to(CLI::App& command) {
       ->check(CLI::NonNegativeNumber);
   command.add_option("--margin", margin, "planning margin")->check(CLI::NonNegativeNumber);
   command.add_option("--max-iter", max_iterations, "Ipopt max_iter")->check(CLI::Range(1, 1 << 20));
+  command.add_option("--restarts", restarts, "new Ipopt starts after it gives up (default 1)")
+      ->check(CLI::Range(0, 100));
   command.add_option("--duration", duration, "bounds on the duration T: MIN,MAX seconds")
       ->delimiter(',')
       ->expected(2)
@@ -44,6 +46,7 @@ Problem ProblemFlags::read() const {
   if (tol >= 0) d.tol = tol;
   if (margin >= 0) p.solver.margin = margin;
   if (max_iterations > 0) p.solver.max_iterations = max_iterations;
+  if (restarts >= 0) p.solver.restarts = restarts;
   if (seed) p.seed = *seed;
   if (!duration.empty()) {
     if (!(duration[0] < duration[1])) {

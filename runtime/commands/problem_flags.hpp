@@ -15,7 +15,7 @@ namespace safemotion {
 struct ProblemFlags {
   std::string problem_file;  // PROBLEM (positional)
   std::string method, cost, form;
-  int grid = 0, intervals = 0, splits = 0, order = 0, max_iterations = 0;
+  int grid = 0, intervals = 0, splits = 0, order = 0, max_iterations = 0, restarts = -1;
   double tol = -1, margin = -1;
   std::optional<std::uint64_t> seed;
   std::vector<double> duration;  // --duration MIN,MAX

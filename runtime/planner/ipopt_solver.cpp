@@ -201,6 +201,7 @@ class PlannerTnlp : public Ipopt::TNLP {
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     if (x) out_.x.assign(x, x + n);
     out_.cost = obj_value;
+    out_.restart_x = best_x_.empty() ? out_.x : best_x_;
     if (stalled_) {
       out_.x = best_x_;
       out_.cost = best_cost_;
@@ -373,8 +374,10 @@ nlohmann::ordered_json ipopt_options_json(const IpoptSettings& settings) {
   return j;
 }
 
-SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
-                              const IpoptSettings& settings) {
+namespace {
+
+SolveOutcome solve_once(PlannerNlp& nlp, const std::vector<double>& x0,
+                        const IpoptSettings& settings) {
   std::lock_guard<std::mutex> lock(solver_mutex());
   SolveOutcome out;
   Ipopt::SmartPtr<PlannerTnlp> tnlp = new PlannerTnlp(nlp, x0, settings, out);
@@ -414,6 +417,32 @@ SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
                   tnlp->stalled();
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
   if (!out.error.empty() && !out.converged) out.status += " (" + out.error + ")";
+  return out;
+}
+
+/// Ipopt gave up (iteration limit, local infeasibility, failed restoration) without an
+/// evaluation error: worth another start from where it got to.
+bool restartable(const SolveOutcome& out) {
+  using Ipopt::ApplicationReturnStatus;
+  const auto s = static_cast<ApplicationReturnStatus>(out.ipopt_status);
+  return !out.converged && out.error.empty() && !out.restart_x.empty() &&
+         (s == Ipopt::Maximum_Iterations_Exceeded || s == Ipopt::Infeasible_Problem_Detected ||
+          s == Ipopt::Restoration_Failed || s == Ipopt::Error_In_Step_Computation);
+}
+
+}  // namespace
+
+SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
+                              const IpoptSettings& settings) {
+  SolveOutcome out = solve_once(nlp, x0, settings);
+  for (int r = 1; r <= settings.restarts && restartable(out); ++r) {
+    SolveOutcome next = solve_once(nlp, out.restart_x, settings);
+    next.iterations += out.iterations;
+    next.seconds += out.seconds;
+    next.cpu_seconds += out.cpu_seconds;
+    next.restarts = r;
+    out = std::move(next);
+  }
   return out;
 }
 

@@ -50,6 +50,11 @@ struct IpoptSettings {
   double stall_complementarity = 1e-7;
   double stall_mu = 1e-6;     // the stall rule counts iterations at mu <= stall_mu
   double stall_hover = 1e-6;  // whose cost is within this (relative) of the best candidate's
+  /// A solve that stops on the iteration limit, local infeasibility or a failed restoration
+  /// starts again, at most this many times, from its best stall-rule candidate (else its last
+  /// iterate), with a fresh Ipopt and Hessian model; iterations and times add up. On the safe
+  /// rows Ipopt's filter and BFGS model can stall far from a point it could still improve.
+  int restarts = 0;
   int mumps_pivot_order = 6;  // QAMD: 2-3x faster than the automatic choice on these KKT systems
   bool verbose = false;       // Ipopt's iteration log on stdout (print_level 5)
   /// Further Ipopt options, NAME=VALUE, applied last (integer, number or string by the value's
@@ -63,10 +68,12 @@ struct SolveOutcome {
   int ipopt_status = 0;    // Ipopt's ApplicationReturnStatus
   int iterations = 0;
   double cost = 0.0;
-  double seconds = 0.0;      // wall time of the solve
-  double cpu_seconds = 0.0;  // its CPU time (this process)
-  std::vector<double> x;     // the final iterate (empty when Ipopt returned none)
-  std::string error;         // a message from an evaluation that threw, if any
+  double seconds = 0.0;           // wall time of the solve
+  double cpu_seconds = 0.0;       // its CPU time (this process)
+  std::vector<double> x;          // the final iterate (empty when Ipopt returned none)
+  std::vector<double> restart_x;  // where a restart begins: the best candidate, else x
+  int restarts = 0;               // restarts made (IpoptSettings::restarts)
+  std::string error;              // a message from an evaluation that threw, if any
 };
 
 /// "Ipopt 3.11.9" (the version linked).

@@ -44,6 +44,7 @@ Json solver_json(const PlanResult& r, const PlannerNlp& nlp, const IpoptSettings
   return {{"name", ipopt_version()},
           {"status", r.solve.status},
           {"iterations", r.solve.iterations},
+          {"restarts", r.solve.restarts},
           {"cost", r.solve.cost},
           {"seconds", r.solve.seconds},
           {"cpu_seconds", r.solve.cpu_seconds},
@@ -90,6 +91,7 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   settings.max_iterations = problem.solver.max_iterations;
   settings.memory = std::min(100, std::max(6, 2 * nlp.num_variables()));
   settings.stall_iterations = kStallIterations;
+  settings.restarts = problem.solver.restarts;
   settings.verbose = options.verbose;
   settings.extra_options = options.ipopt_options;
   r.solve = solve_with_ipopt(nlp, r.x0, settings);

@@ -222,11 +222,43 @@ TEST(Plan, SolverFailureGivesAStatusAndNoFile) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_FALSE(r.document.has_value());
   EXPECT_NE(r.message.find("max_iterations"), std::string::npos) << r.message;
+  EXPECT_EQ(r.solve.restarts, 1) << "the default: one more start after Ipopt gives up";
+  EXPECT_EQ(r.solve.iterations, 2) << "iterations add up over the starts";
   TempDir dir;
   const fs::path path = dir.path / "traj.json";
   EXPECT_THROW(write_plan(path.string(), r), UserError);
   EXPECT_FALSE(fs::exists(path));
   EXPECT_TRUE(fs::is_empty(dir.path));
+}
+
+TEST(Plan, RestartsCountAndAddUp) {
+  Problem p = small(MethodKind::Safe, CostKind::Time);
+  p.solver.max_iterations = 1;
+  const ModelWithKernels mk = step_model(p);
+  for (int restarts : {0, 3}) {
+    p.solver.restarts = restarts;
+    const PlanResult r = plan(p, mk);
+    EXPECT_EQ(r.status, "max_iterations");
+    EXPECT_EQ(r.solve.restarts, restarts);
+    EXPECT_EQ(r.solve.iterations, 1 + restarts);
+  }
+}
+
+TEST(Plan, ARestartGoesOnFromWhereTheLastStartStopped) {
+  // 25 iterations per start cannot reach the optimum from the seed's guess; starting over
+  // from it each time would never converge.
+  Problem p = small(MethodKind::Safe, CostKind::Time);
+  const ModelWithKernels mk = step_model(p);
+  const PlanResult whole = plan(p, mk);
+  ASSERT_TRUE(whole.solve.converged) << whole.status;
+  ASSERT_GT(whole.solve.iterations, 25);
+  p.solver.max_iterations = 25;
+  p.solver.restarts = 30;
+  const PlanResult pieces = plan(p, mk);
+  ASSERT_TRUE(pieces.solve.converged) << pieces.status << " after " << pieces.solve.iterations;
+  EXPECT_GE(pieces.solve.restarts, 1);
+  EXPECT_TRUE(pieces.certified) << pieces.message;
+  EXPECT_NEAR(pieces.solve.cost, whole.solve.cost, 1e-6 * whole.solve.cost);
 }
 
 TEST(Plan, BadLimitNameIsAUserError) {

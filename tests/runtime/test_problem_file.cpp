@@ -74,6 +74,7 @@ void expect_paper_step(const Problem& p, double step, int intervals) {
   EXPECT_EQ(p.discretisation.form, "natural");
   EXPECT_EQ(p.solver.tol, 1e-8);
   EXPECT_EQ(p.solver.max_iterations, 500);
+  EXPECT_EQ(p.solver.restarts, 1);
   EXPECT_EQ(p.solver.margin, 1e-6);
   EXPECT_EQ(p.seed, 1u);
 }
@@ -117,7 +118,7 @@ clearance: 0.01
 cost: energy
 discretisation: {method: classical, grid: 30, intervals: 8, splits: 64, form: taylor, order: 3,
                  tol: 1.0e-4}
-solver: {tol: 1.0e-6, max_iterations: 50, margin: 0}
+solver: {tol: 1.0e-6, max_iterations: 50, restarts: 0, margin: 0}
 seed: 18446744073709551615
 )");
   EXPECT_EQ(p.degree, 4);
@@ -145,6 +146,7 @@ seed: 18446744073709551615
   EXPECT_EQ(p.discretisation.tol, 1e-4);
   EXPECT_EQ(p.solver.tol, 1e-6);
   EXPECT_EQ(p.solver.max_iterations, 50);
+  EXPECT_EQ(p.solver.restarts, 0);
   EXPECT_EQ(p.solver.margin, 0.0);
   EXPECT_EQ(p.seed, 18446744073709551615u);
 }
@@ -217,7 +219,7 @@ TEST(ProblemFile, UnknownKeyWithoutANearMissListsTheKeys) {
   const std::string message =
       user_error([] { parse_text(std::string(kModel) + "solver: {fancy: 1}"); });
   EXPECT_NE(message.find("inline.yaml:2:10: solver.fancy: unknown key; hint: the keys in solver "
-                         "are tol, max_iterations and margin"),
+                         "are tol, max_iterations, restarts and margin"),
             std::string::npos)
       << message;
 }
@@ -307,6 +309,7 @@ const Malformed kMalformed[] = {
     {"discretisation_tol_negative", "discretisation.tol: expected a number >= 0, got -0.001"},
     {"solver_tol_zero", "solver.tol: expected a number > 0, got 0"},
     {"solver_iterations_text", "solver.max_iterations: expected an integer >= 1, got 'many'"},
+    {"solver_restarts_negative", "solver.restarts: expected an integer >= 0, got '-1'"},
     {"seed_negative", "seed: expected a non-negative integer, got '-1'"},
     {"top_level_list", "(document): expected a mapping (the problem's keys), got [model, cost]"},
     {"syntax_error", "(document): expected valid YAML, got "},
