@@ -79,10 +79,11 @@ std::string set_statements(const KernelSource& k, const SetStyle& style) {
 
 std::string emit_interval_kernel(const KernelSource& k) {
   std::string s = banner(k, "natural interval inclusion of every output over a box of states");
-  s += "#include \"" + k.name + ".h\"\n\n";
-  s += "using safemotion::Interval;\n\n";
+  s += "#include \"" + k.name + ".h\"\n#include \"runtime/interval_register.hpp\"\n\n";
+  s += "using safemotion::Interval;\nusing safemotion::IntervalReg;\n\n";
   s += "extern \"C\" void " + k.name + "_interval(const Interval* in, Interval* out) {\n";
-  s += set_statements(k, {"Interval", "safemotion::SinCos", "{a}"});
+  // Intervals stay in register form (lo, -hi) between operations (interval_register.hpp).
+  s += set_statements(k, {"IntervalReg", "safemotion::SinCosReg", "{a}"});
   s += "}\n";
   return s;
 }

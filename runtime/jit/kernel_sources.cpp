@@ -57,7 +57,8 @@ KernelSources kernel_sources(const Model& model, const std::string& source) {
   s.files = codegen::generate_kernels(model, compiled, s.name,
                                       "safeplan (just in time, model " + s.model_hash + ")");
   s.include_dir = find_include_dir(source);
-  for (const char* header : {"runtime/interval.hpp", "runtime/taylor.hpp"})
+  for (const char* header :
+       {"runtime/interval.hpp", "runtime/interval_register.hpp", "runtime/taylor.hpp"})
     s.runtime_headers += read_text(fs::path(s.include_dir) / header);
   return s;
 }

@@ -22,7 +22,7 @@ struct KernelSources {
   int joints = 0, outputs = 0;
   std::vector<codegen::GeneratedFile> files;  // NAME.h and the NAME_*.cpp kernels
   std::string include_dir;                    // holds runtime/interval.hpp
-  std::string runtime_headers;                // interval.hpp and taylor.hpp, for the cache key
+  std::string runtime_headers;  // interval.hpp, interval_register.hpp, taylor.hpp: cache key
 };
 
 /// Generates the kernels of MODEL and finds the include directory. Throws UserError naming

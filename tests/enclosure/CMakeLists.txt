@@ -5,7 +5,7 @@ find_library(MPFI_LIBRARY mpfi REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 
-add_executable(test_interval_mpfi test_interval_mpfi.cpp)
+add_executable(test_interval_mpfi test_interval_mpfi.cpp test_interval_register.cpp)
 target_include_directories(test_interval_mpfi PRIVATE ${PROJECT_SOURCE_DIR} ${MPFI_INCLUDE_DIR})
 target_link_libraries(test_interval_mpfi PRIVATE ${MPFI_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY}
                       GTest::gtest_main)
