@@ -361,17 +361,18 @@ SAFEMOTION_IV_INLINE Interval round_sum(__m128d s) {
   return unpack(negate_hi(sum_down(negate_hi(s))));
 }
 
-/// a * b for any operands, branch-free. For a fixed x the product x * y over y in b is smallest
-/// at y = b.lo when x > 0 and at b.hi when x < 0 (largest the other way round; any y when x = 0),
-/// so the bounds are min/max over x in {a.lo, a.hi} of one product each: lane 0 of u and v holds
-/// the two candidates for lo, lane 1 the negated candidates for hi. Rounding is monotone, so the
-/// candidates' minimum is the minimum of all four rounded corner products.
-SAFEMOTION_IV_INLINE Interval mul(__m128d av, __m128d bv) {
+/// The lanes (lo, -hi) of a product, stepped: alo and ahi hold a's lower and upper bound in both
+/// lanes, for_pos and for_neg b's factors (lo candidate, negated hi candidate) for a positive and
+/// a non-positive bound of a, empty the operands' unordered mask. For a fixed x the product
+/// x * y over y in b is smallest at y = b.lo when x > 0 and at b.hi when x < 0 (largest the other
+/// way round; any y when x = 0), so the bounds are min/max over x in {a.lo, a.hi} of one product
+/// each: lane 0 of u and v holds the two candidates for lo, lane 1 the negated candidates for hi.
+/// Rounding is monotone, so the candidates' minimum is the minimum of all four rounded corner
+/// products.
+SAFEMOTION_IV_INLINE __m128d mul_lanes(__m128d alo, __m128d ahi, __m128d for_pos, __m128d for_neg,
+                                       __m128d empty) {
   const __m128d zero = _mm_setzero_pd();
-  const __m128d for_pos = negate_hi(bv);        // (b.lo, -b.hi): the factors when x > 0
-  const __m128d for_neg = negate_hi(swap(bv));  // (b.hi, -b.lo): the factors when x < 0
   const __m128d diff = _mm_xor_pd(for_pos, for_neg);
-  const __m128d alo = _mm_unpacklo_pd(av, av), ahi = _mm_unpackhi_pd(av, av);
   const __m128d w0 = _mm_xor_pd(for_neg, _mm_and_pd(_mm_cmpgt_pd(alo, zero), diff));
   const __m128d w1 = _mm_xor_pd(for_neg, _mm_and_pd(_mm_cmpgt_pd(ahi, zero), diff));
   __m128d u = _mm_mul_pd(alo, w0), v = _mm_mul_pd(ahi, w1);
@@ -384,8 +385,15 @@ SAFEMOTION_IV_INLINE Interval mul(__m128d av, __m128d bv) {
   const __m128d m = _mm_or_pd(_mm_min_pd(u, v), _mm_min_pd(v, u));
   // Either operand empty: both of its bounds are NaN, every lane is unordered, and OR-ing all
   // ones makes both result bounds NaN (the zero-factor rule above could have hidden them).
-  const __m128d empty = _mm_cmpunord_pd(av, bv);
-  return unpack(_mm_or_pd(negate_hi(product_down(m)), empty));
+  return _mm_or_pd(product_down(m), empty);
+}
+
+/// a * b for any operands, branch-free (mul_lanes).
+SAFEMOTION_IV_INLINE Interval mul(__m128d av, __m128d bv) {
+  const __m128d for_pos = negate_hi(bv);        // (b.lo, -b.hi): the factors when x > 0
+  const __m128d for_neg = negate_hi(swap(bv));  // (b.hi, -b.lo): the factors when x < 0
+  return unpack(negate_hi(mul_lanes(_mm_unpacklo_pd(av, av), _mm_unpackhi_pd(av, av), for_pos,
+                                    for_neg, _mm_cmpunord_pd(av, bv))));
 }
 
 /// x * c for finite c != 0, given xv = (x.lo, x.hi) for c > 0 or (x.hi, x.lo) for c < 0. A zero

@@ -82,23 +82,14 @@ SAFEMOTION_IV_INLINE IntervalReg mul_neg(IntervalReg x, double c) {
   return detail::reg::scaled(detail::reg::swap(x.lanes()), -c);
 }
 
-/// a * b, branch-free: sse::mul with its operands already in register form (see there).
+/// a * b, branch-free: sse::mul_lanes with the operands already in register form.
 SAFEMOTION_IV_INLINE IntervalReg operator*(IntervalReg a, IntervalReg b) {
   using namespace detail::reg;
-  const __m128d zero = _mm_setzero_pd();
   const __m128d av = a.lanes(), bv = b.lanes();
-  const __m128d for_pos = bv;                // (b.lo, -b.hi): the factors when x > 0
-  const __m128d for_neg = negate(swap(bv));  // (b.hi, -b.lo): the factors when x < 0
-  const __m128d diff = _mm_xor_pd(for_pos, for_neg);
-  const __m128d alo = _mm_unpacklo_pd(av, av), ahi = negate(_mm_unpackhi_pd(av, av));
-  const __m128d w0 = _mm_xor_pd(for_neg, _mm_and_pd(_mm_cmpgt_pd(alo, zero), diff));
-  const __m128d w1 = _mm_xor_pd(for_neg, _mm_and_pd(_mm_cmpgt_pd(ahi, zero), diff));
-  __m128d u = _mm_mul_pd(alo, w0), v = _mm_mul_pd(ahi, w1);
-  u = _mm_andnot_pd(_mm_or_pd(_mm_cmpeq_pd(alo, zero), _mm_cmpeq_pd(w0, zero)), u);
-  v = _mm_andnot_pd(_mm_or_pd(_mm_cmpeq_pd(ahi, zero), _mm_cmpeq_pd(w1, zero)), v);
-  const __m128d m = _mm_or_pd(_mm_min_pd(u, v), _mm_min_pd(v, u));
-  const __m128d empty = _mm_cmpunord_pd(av, bv);
-  return IntervalReg::from_lanes(_mm_or_pd(detail::sse::product_down(m), empty));
+  const __m128d for_neg = negate(swap(bv));  // (b.hi, -b.lo); bv itself is (b.lo, -b.hi)
+  return IntervalReg::from_lanes(detail::sse::mul_lanes(_mm_unpacklo_pd(av, av),
+                                                        negate(_mm_unpackhi_pd(av, av)), bv,
+                                                        for_neg, _mm_cmpunord_pd(av, bv)));
 }
 
 inline IntervalReg operator*(IntervalReg x, double c) {
