@@ -396,11 +396,17 @@ SAFEMOTION_IV_INLINE Interval mul(__m128d av, __m128d bv) {
                                     for_neg, _mm_cmpunord_pd(av, bv))));
 }
 
-/// x * c for finite c != 0, given xv = (x.lo, x.hi) for c > 0 or (x.hi, x.lo) for c < 0. A zero
-/// bound of x gives an exact 0 (made +0, which the step keeps); NaN stays NaN.
+/// The lanes v * c, stepped down, for v in step form (a lower candidate, a negated upper one) and
+/// finite c != 0. A zero lane of v gives an exact 0 (made +0, which the step keeps); NaN stays NaN.
+SAFEMOTION_IV_INLINE __m128d scaled_lanes(__m128d v, double c) {
+  const __m128d r = _mm_mul_pd(v, _mm_set1_pd(c));
+  return product_down(_mm_andnot_pd(_mm_cmpeq_pd(v, _mm_setzero_pd()), r));
+}
+
+/// x * c for finite c != 0, given xv = (x.lo, x.hi) for c > 0 or (x.hi, x.lo) for c < 0:
+/// negate_hi(xv) * c is (lower, -upper) of the product either way.
 SAFEMOTION_IV_INLINE Interval mul_const(__m128d xv, double c) {
-  const __m128d r = negate_hi(_mm_mul_pd(xv, _mm_set1_pd(c)));
-  return unpack(negate_hi(product_down(_mm_andnot_pd(_mm_cmpeq_pd(xv, _mm_setzero_pd()), r))));
+  return unpack(negate_hi(scaled_lanes(negate_hi(xv), c)));
 }
 
 }  // namespace sse

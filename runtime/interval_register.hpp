@@ -1,11 +1,12 @@
 // The interval type of the generated interval kernels: an Interval kept in one SSE2 register as
 // (lo, -hi) from one operation to the next. In that form both lanes of a sum or product round
 // *down*, so one integer step rounds both bounds, and a chain of operations needs none of the
-// sign flips and packing that each Interval operation does on entry and exit (a tenth of the
-// sagittal kernel's instructions). Every operation gives the bounds of the Interval operation
-// it mirrors, up to the sign of a zero bound (tests/enclosure/test_interval_register.cpp);
-// operations without a packed form (division, square, sqrt, sin, cos) convert and call it.
-// Without SSE2 (or with SAFEMOTION_INTERVAL_SCALAR) IntervalReg is Interval itself.
+// sign flips and packing that each Interval operation does on entry and exit (4 % of the
+// sagittal kernel's instructions, but about 20 % of its time: they sit on the dependency chain).
+// Every operation gives the bounds of the Interval operation it mirrors, up to the sign of a zero
+// bound (tests/enclosure/test_interval_register.cpp); operations without a packed form (division,
+// square, sqrt, sin, cos) convert and call it. Without SSE2 (or with SAFEMOTION_INTERVAL_SCALAR)
+// IntervalReg is Interval itself.
 #pragma once
 
 #include "runtime/interval.hpp"
@@ -34,19 +35,12 @@ class IntervalReg {
 
 namespace detail::reg {
 
-SAFEMOTION_IV_INLINE __m128d swap(__m128d v) { return _mm_shuffle_pd(v, v, 1); }
+using sse::swap;
 SAFEMOTION_IV_INLINE __m128d negate(__m128d v) { return _mm_xor_pd(v, _mm_set1_pd(-0.0)); }
 /// (c, -c): a thin interval at a double, exact.
 SAFEMOTION_IV_INLINE __m128d thin(double c) { return _mm_set_pd(-c, c); }
 SAFEMOTION_IV_INLINE IntervalReg sum(__m128d s) {
   return IntervalReg::from_lanes(sse::sum_down(s));
-}
-/// A product x * c (both lanes) of a register x and a finite positive c: a zero lane of x gives
-/// an exact 0 (made +0, which the step keeps), as in sse::mul_const.
-SAFEMOTION_IV_INLINE IntervalReg scaled(__m128d x, double c) {
-  const __m128d r = _mm_mul_pd(x, _mm_set1_pd(c));
-  return IntervalReg::from_lanes(
-      sse::product_down(_mm_andnot_pd(_mm_cmpeq_pd(x, _mm_setzero_pd()), r)));
 }
 
 }  // namespace detail::reg
@@ -75,11 +69,11 @@ SAFEMOTION_IV_INLINE IntervalReg operator-(IntervalReg a) {
 
 /// x * c for a constant known to be positive: c must be finite and > 0. No branch.
 SAFEMOTION_IV_INLINE IntervalReg mul_pos(IntervalReg x, double c) {
-  return detail::reg::scaled(x.lanes(), c);
+  return IntervalReg::from_lanes(detail::sse::scaled_lanes(x.lanes(), c));
 }
 /// x * c for a constant known to be negative: [hi c, lo c] is (-hi, lo) times -c > 0.
 SAFEMOTION_IV_INLINE IntervalReg mul_neg(IntervalReg x, double c) {
-  return detail::reg::scaled(detail::reg::swap(x.lanes()), -c);
+  return IntervalReg::from_lanes(detail::sse::scaled_lanes(detail::reg::swap(x.lanes()), -c));
 }
 
 /// a * b, branch-free: sse::mul_lanes with the operands already in register form.

@@ -89,7 +89,7 @@ bool contains_exact(Interval ours, mpfi_srcptr exact) {
          mpfr_cmp_d(&exact->right, ours.hi) <= 0;
 }
 
-constexpr int kModeOutputs = 6;
+constexpr int kModeOutputs = 10;
 
 }  // namespace
 
@@ -118,6 +118,10 @@ namespace {
     o[3] = c[i] - rx;
     o[4] = c[i] > 0.0 ? mul_pos(rx, c[i]) : rx;
     o[5] = c[i] < 0.0 ? mul_neg(rx, c[i]) : rx;
+    o[6] = rx + c[i];
+    o[7] = rx - c[i];
+    o[8] = rx * c[i];
+    o[9] = -rx;
   }
   std::fesetround(saved);
 }
@@ -174,8 +178,20 @@ TEST(IntervalRegister, ContainmentUnderDirectedRounding) {
           case 4:
             c[i] > 0.0 ? mpfi_mul_d(mr, mx, c[i]) : mpfi_set(mr, mx);
             break;
-          default:
+          case 5:
             c[i] < 0.0 ? mpfi_mul_d(mr, mx, c[i]) : mpfi_set(mr, mx);
+            break;
+          case 6:
+            mpfi_add_d(mr, mx, c[i]);
+            break;
+          case 7:
+            mpfi_sub_d(mr, mx, c[i]);
+            break;
+          case 8:
+            mpfi_mul_d(mr, mx, c[i]);
+            break;
+          default:
+            mpfi_neg(mr, mx);
             break;
         }
         if (contains_exact(out[kModeOutputs * i + k], mr)) continue;
