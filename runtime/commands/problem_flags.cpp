@@ -23,8 +23,9 @@ void ProblemFlags::add_to(CLI::App& command) {
       ->check(CLI::NonNegativeNumber);
   command.add_option("--margin", margin, "planning margin")->check(CLI::NonNegativeNumber);
   command.add_option("--max-iter", max_iterations, "Ipopt max_iter")->check(CLI::Range(1, 1 << 20));
-  command.add_option("--restarts", restarts, "new Ipopt starts after it gives up (default 1)")
-      ->check(CLI::Range(0, 100));
+  command
+      .add_option("--restarts", restarts, "new Ipopt starts after it gives up (solver.restarts)")
+      ->check(CLI::Range(0, 1 << 20));
   command.add_option("--duration", duration, "bounds on the duration T: MIN,MAX seconds")
       ->delimiter(',')
       ->expected(2)

@@ -202,6 +202,7 @@ class PlannerTnlp : public Ipopt::TNLP {
     if (x) out_.x.assign(x, x + n);
     out_.cost = obj_value;
     out_.restart_x = best_x_.empty() ? out_.x : best_x_;
+    out_.restart_feasible = !best_x_.empty();
     if (stalled_) {
       out_.x = best_x_;
       out_.cost = best_cost_;
@@ -420,8 +421,8 @@ SolveOutcome solve_once(PlannerNlp& nlp, const std::vector<double>& x0,
   return out;
 }
 
-/// Ipopt gave up (iteration limit, local infeasibility, failed restoration) without an
-/// evaluation error: worth another start from where it got to.
+/// Ipopt gave up (iteration limit, local infeasibility, failed restoration, a step it could not
+/// compute) without an evaluation error: worth another start from where it got to.
 bool restartable(const SolveOutcome& out) {
   using Ipopt::ApplicationReturnStatus;
   const auto s = static_cast<ApplicationReturnStatus>(out.ipopt_status);
@@ -441,6 +442,11 @@ SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
     next.seconds += out.seconds;
     next.cpu_seconds += out.cpu_seconds;
     next.restarts = r;
+    // A start that met no feasible point keeps the earlier one to begin the next start from.
+    if (!next.restart_feasible && out.restart_feasible) {
+      next.restart_x = std::move(out.restart_x);
+      next.restart_feasible = true;
+    }
     out = std::move(next);
   }
   return out;

@@ -50,10 +50,11 @@ struct IpoptSettings {
   double stall_complementarity = 1e-7;
   double stall_mu = 1e-6;     // the stall rule counts iterations at mu <= stall_mu
   double stall_hover = 1e-6;  // whose cost is within this (relative) of the best candidate's
-  /// A solve that stops on the iteration limit, local infeasibility or a failed restoration
-  /// starts again, at most this many times, from its best stall-rule candidate (else its last
-  /// iterate), with a fresh Ipopt and Hessian model; iterations and times add up. On the safe
-  /// rows Ipopt's filter and BFGS model can stall far from a point it could still improve.
+  /// A solve that stops on the iteration limit, local infeasibility, a failed restoration or a
+  /// step it cannot compute starts again, at most this many times, from the best stall-rule
+  /// candidate met so far (else its last iterate), with a fresh Ipopt and Hessian model;
+  /// iterations and times add up over the starts. On the safe rows Ipopt's filter and BFGS
+  /// model can stall far from a point it could still improve.
   int restarts = 0;
   int mumps_pivot_order = 6;  // QAMD: 2-3x faster than the automatic choice on these KKT systems
   bool verbose = false;       // Ipopt's iteration log on stdout (print_level 5)
@@ -66,12 +67,13 @@ struct SolveOutcome {
   std::string status;      // see the header comment
   bool converged = false;  // solved, solved_to_acceptable_level or solved_stalled
   int ipopt_status = 0;    // Ipopt's ApplicationReturnStatus
-  int iterations = 0;
+  int iterations = 0;      // over all starts (restarts)
   double cost = 0.0;
   double seconds = 0.0;           // wall time of the solve
   double cpu_seconds = 0.0;       // its CPU time (this process)
   std::vector<double> x;          // the final iterate (empty when Ipopt returned none)
   std::vector<double> restart_x;  // where a restart begins: the best candidate, else x
+  bool restart_feasible = false;  // restart_x is a stall-rule candidate (meets the limits)
   int restarts = 0;               // restarts made (IpoptSettings::restarts)
   std::string error;              // a message from an evaluation that threw, if any
 };

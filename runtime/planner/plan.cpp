@@ -100,7 +100,9 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   if (!r.solve.converged || r.solve.x.empty()) {
     r.exit_code = 1;
     r.message = "no trajectory: the solver stopped with status " + r.solve.status + " after " +
-                std::to_string(r.solve.iterations) + " iterations";
+                std::to_string(r.solve.iterations) + " iterations" +
+                (r.solve.restarts > 0 ? " in " + std::to_string(r.solve.restarts + 1) + " starts"
+                                      : std::string());
     return r;
   }
 

@@ -224,6 +224,7 @@ TEST(Plan, SolverFailureGivesAStatusAndNoFile) {
   EXPECT_NE(r.message.find("max_iterations"), std::string::npos) << r.message;
   EXPECT_EQ(r.solve.restarts, 1) << "the default: one more start after Ipopt gives up";
   EXPECT_EQ(r.solve.iterations, 2) << "iterations add up over the starts";
+  EXPECT_NE(r.message.find("after 2 iterations in 2 starts"), std::string::npos) << r.message;
   TempDir dir;
   const fs::path path = dir.path / "traj.json";
   EXPECT_THROW(write_plan(path.string(), r), UserError);
