@@ -45,6 +45,7 @@ Json solver_json(const PlanResult& r, const PlannerNlp& nlp, const IpoptSettings
           {"status", r.solve.status},
           {"iterations", r.solve.iterations},
           {"restarts", r.solve.restarts},
+          {"restarts_allowed", settings.restarts},
           {"cost", r.solve.cost},
           {"seconds", r.solve.seconds},
           {"cpu_seconds", r.solve.cpu_seconds},
