@@ -46,6 +46,8 @@ struct Term {
   Ref d;
 };
 
+/// FACTOR * D without a statement: for a factor of 1 or -1, or a literal D whose product with
+/// FACTOR is an atom (the cases where the scalar spelling would be a bare name).
 Ref times_ref(const std::string& factor, Ref d) {
   if (d.slot < 0) return Ref{-1, false, times(factor, d.text)};
   if (factor == "-1") d.neg = !d.neg;
