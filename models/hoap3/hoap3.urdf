@@ -8,7 +8,8 @@
     All figures not marked "assumed" are from the HOAP-3 instruction manual,
     as reproduced in public robotics code: mass properties (masses, centres
     of mass, inertias) p. 6-4; link lengths p. 6-5; joint position and
-    torque limits from the same manual.
+    torque limits from the same manual. models/hoap3/README.md (beside
+    this file) lists every figure with its source and assumption.
 
   FRAMES
     Every link frame has x forward, y left, z up at the zero configuration
@@ -107,14 +108,14 @@
       (ARM_LINK1 read as the shoulder offset), elbow 0.111 below the
       shoulder (ARM_LINK2). Arm centres of mass 0.030, 0.070, 0.100 and
       0.216 below the shoulder line, giving each arm's centre of mass 0.104
-      below it (within the 0.1 to 0.2 m of the facts); arm inertias are
+      below it (within the 0.1 to 0.2 m of README.md); arm inertias are
       solid boxes and cylinders.
     - HEAD_LINK2 = 0.015 read as the head yaw-to-pitch distance; head lower
       and upper centres of mass 0.0075 and 0.055 above the head joint.
     - The foot split above; the head, neck, arm and body-pitch joints are
       locked at 0.
     - With all this, everything above the hip pitch axes has its centre of
-      mass 0.118 above the hip axis and 12 mm behind it (the facts allow
+      mass 0.118 above the hip axis and 12 mm behind it (README.md allows
       0.10 to 0.125 above and 7 to 25 mm behind).
 
   VISUAL / COLLISION

@@ -4,7 +4,7 @@
 # the stance sole, 7.8 cm to its right (the feet's spacing at the zero posture), flat and
 # straight; the ZMP must stay inside the stance sole along x (as for the sagittal problems) and
 # across it along y: 41.5 mm to the outer (left, +y) edge and 31.5 mm to the inner one
-# (/work/shared/hoap3-facts.md, "Foot sole"). The URDF path is relative to this file.
+# (README.md in this folder, "Foot sole"). The URDF path is relative to this file.
 #
 # Not cyclic: mirroring the 3-D posture onto the other leg would flip the signs of the roll and
 # yaw joints, which the planner's mirror map does not do yet; every control point is free.

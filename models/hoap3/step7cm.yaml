@@ -43,8 +43,8 @@ boundary:
 duration: [0.01, 3.0]
 
 # Joint position, velocity and torque limits (section III-D, eq. 12) come from
-# the URDF, which carries the figures of the facts sheet
-# (/work/shared/hoap3-facts.md): the manual's position limits, the PEAK
+# the URDF, which carries the figures of models/hoap3/README.md (their
+# sources and assumptions): the manual's position limits, the PEAK
 # torques (hip pitch 3 N m; knee and ankle pitch 4.5 N m) and an assumed
 # 5 rad/s for every joint (velocity limits are not published). Which torques
 # the paper used, rated or peak, is not stated. To plan with the rated torques

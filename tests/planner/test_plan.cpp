@@ -168,10 +168,11 @@ TEST(Plan, SafeEnergySolvesCertifiesAndVerifies) {
 }
 
 // The paper's phenomenon (figures 2 and 5): a classical time-minimum 7 cm step on a 10-point
-// grid meets every limit at the nodes and breaks one between them. With the facts sheet's assumed
-// 5 rad/s the optimum is velocity-bound, and a one-segment cubic's velocity peaks at s = 0 and 1,
-// which are nodes of every grid: no violation (docs/RESULTS.md). With 50 rad/s the torque and ZMP
-// rows bind inside the step and the dense check finds a violation between two nodes.
+// grid meets every limit at the nodes and breaks one between them. With the assumed 5 rad/s
+// (models/hoap3/README.md) the optimum is velocity-bound, and a one-segment cubic's velocity
+// peaks at s = 0 and 1, which are nodes of every grid: no violation (docs/RESULTS.md). With
+// 50 rad/s the torque and ZMP rows bind inside the step and the dense check finds a violation
+// between two nodes.
 TEST(Plan, ClassicalSevenCmOnTenNodesViolatesBetweenThem) {
   Problem p = step_problem(MethodKind::Classical, CostKind::Time, 0.07);
   p.duration = {0.01, 3.0};

@@ -60,7 +60,7 @@ void expect_paper_step(const Problem& p, double step, int intervals) {
   EXPECT_EQ(*p.end.pitch, 0.0);
   EXPECT_FALSE(p.end.y || p.end.roll || p.end.yaw);
   EXPECT_EQ(p.duration, std::make_pair(0.01, 3.0));
-  EXPECT_TRUE(p.limits.empty());  // the URDF's limits (the facts sheet's)
+  EXPECT_TRUE(p.limits.empty());  // the URDF's limits (models/hoap3/README.md)
   ASSERT_TRUE(p.zmp_x);
   EXPECT_EQ(*p.zmp_x, std::make_pair(-0.04, 0.068));
   EXPECT_FALSE(p.zmp_y);
