@@ -163,7 +163,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
   <link name="chest">
-    <!-- p. 6-4: centre of mass (-49.5, 0.9, 84.2) mm from the body-pitch joint (that origin is assumed), inertia diagonal in x forward / z up; the small products of inertia are not published and set to 0 (assumed) -->
+    <!-- p. 6-4: centre of mass (-49.5, 0.9, 84.2) mm from the body-pitch joint (that origin is assumed), inertia diagonal in x forward / z up; the manual's small products of inertia (under 5 % of the diagonal) are set to 0 (assumed), as for every link -->
     <inertial>
       <origin xyz="-0.0495 0.0009 0.0842" rpy="0 0 0"/>
       <mass value="3.26"/>
