@@ -1,7 +1,7 @@
-// Enclosure of the runtime's inclusion forms over normalised time by dense sampling (design.md,
-// sections 4 and 5): PieceEnclosure (natural, centred, Taylor orders 1 to 4), and the two
-// bounders built on it (IntervalBounder::uniform and ::adaptive), on random trajectories of the
-// shipped HOAP-3 kernels.
+// Enclosure of the runtime's inclusion forms over normalised time by dense sampling (the forms:
+// docs/TABLE1.md; soundness: docs/INTERVALS.md): PieceEnclosure (natural, centred, Taylor
+// orders 1 to 4), and the two bounders built on it (IntervalBounder::uniform and ::adaptive), on
+// random trajectories of the shipped HOAP-3 kernels.
 //
 //  - EveryFormContainsSampledValues: random trajectories (degrees 2 to 5, 4 to 8 control points,
 //    durations 0.4 to 1.5 s; sagittal control points perturbed from

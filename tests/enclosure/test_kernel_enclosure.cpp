@@ -1,4 +1,4 @@
-// Enclosure of every compiled interval kernel by dense sampling (design.md, sections 4 and 5).
+// Enclosure of every compiled interval kernel by dense sampling (soundness: docs/INTERVALS.md).
 //
 // For each kernel set in tests/kernel_registry.hpp, over random boxes of states [q, qd, qdd]:
 //  - RandomBoxesContainSampledValues: the interval kernel once per box, the double kernel at many
