@@ -20,7 +20,6 @@ add_library(safemotion_runtime
   constraints.cpp
   model_kernels.cpp
   trajectory_report.cpp
-  experiment_table1.cpp
   problem_file.cpp
 )
 target_include_directories(safemotion_runtime PUBLIC ${PROJECT_SOURCE_DIR})

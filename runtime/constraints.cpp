@@ -1,5 +1,7 @@
 #include "runtime/constraints.hpp"
 
+#include "frontend/errors.hpp"
+
 namespace safemotion {
 
 std::vector<Constraint> build_constraints(const Model& model, const KernelSet& kernels,
@@ -38,19 +40,32 @@ std::vector<Constraint> build_constraints(const Model& model, const KernelSet& k
       add("zmp_" + axis + "_min", "zmp", {{{r, -1.0}}, 0.0}, -range.first);
       return;
     }
-    // zmp <= max  <=>  sign*moment_term <= max f_z  (f_z > 0), with zmp = -moment_sign * moment /
-    // f_z
+    // zmp = -moment_sign * moment / f_z, so with f_z > 0 (the contact row below):
+    // zmp <= max  <=>  -moment_sign * moment - max f_z <= 0, and likewise for min.
     add("zmp_" + axis + "_max", "zmp", {{{moment, -moment_sign}, {fz, -range.second}}, 0.0}, 0.0);
     add("zmp_" + axis + "_min", "zmp", {{{moment, moment_sign}, {fz, range.first}}, 0.0}, 0.0);
   };
   if (o.zmp_x) zmp("x", *o.zmp_x, l.zmp, ny, 1.0);
   if (o.zmp_y && l.zmp_count > 1) zmp("y", *o.zmp_y, l.zmp + 1, nx, -1.0);
-  if (o.zmp_ratio_free && (o.zmp_x || o.zmp_y))
+  if ((o.zmp_x || o.zmp_y) && !(o.min_normal_force > 0.0))
+    throw InternalError("build_constraints: a ZMP bound needs a normal force minimum > 0");
+  if (o.zmp_x || o.zmp_y)
     add("normal_force_min", "contact", {{{fz, -1.0}}, 0.0}, -o.min_normal_force);
   if (o.clearance)
     add("clearance", "clearance", {{{signal_output(n, l.tip_position + 2), -1.0}}, 0.0},
         -*o.clearance);
   return out;
+}
+
+bool depends_on_acceleration(const Affine& g, int joints, const OutputLayout& layout) {
+  for (const auto& [k, w] : g.terms) {
+    if (w == 0.0 || k < signal_qdd(joints, 0)) continue;
+    const int output = k - signal_output(joints, 0);
+    const bool tip_pose =
+        output >= layout.tip_position && output < layout.tip_rotation + 9 && output >= 0;
+    if (!tip_pose) return true;
+  }
+  return false;
 }
 
 double evaluate_affine(const Affine& g, const std::vector<double>& signals) {

@@ -1,8 +1,9 @@
 // The planner's inequality constraints as affine functions of the signals (see
 // piece_enclosure.hpp), each required to satisfy g(s) <= limit for every s in [0, 1]: joint
 // position, velocity and torque limits, the ZMP inside the sole (as the ratio -n_y / f_z, or
-// ratio-free: x_min f_z + n_y <= 0 <= x_max f_z + n_y with f_z > 0), and an optional swing-foot
-// clearance.
+// ratio-free: x_min f_z + n_y <= 0 <= x_max f_z + n_y), and an optional swing-foot clearance.
+// Every ZMP form comes with the unilateral contact row f_z >= f_min, f_min > 0: the ZMP is only
+// defined, and the ratio-free rows only equivalent to it, while the ground pushes on the sole.
 #pragma once
 
 #include <optional>
@@ -25,16 +26,21 @@ struct Constraint {
 struct ConstraintOptions {
   bool positions = true, velocities = true, torques = true;
   std::optional<std::pair<double, double>> zmp_x, zmp_y;  // [min, max] in the root frame, metres
-  bool zmp_ratio_free = false;      // the ratio-free form (and f_z >= min_normal_force)
-  double min_normal_force = 0.0;    // ratio-free form: f_z must exceed this (strictly, if 0)
+  bool zmp_ratio_free = false;      // the ratio-free form instead of the ratio -n_y / f_z
+  double min_normal_force = 0.0;    // f_min (newtons): with any ZMP bound, f_z >= f_min > 0
   std::optional<double> clearance;  // tip z >= clearance
 };
 
 /// Every constraint of the model's limits and the options, in a fixed order (per joint in chain
-/// order: position, then velocity, then torque; then ZMP, contact, clearance). A joint whose URDF
-/// velocity or effort limit is 0 (not given) gets no such constraint.
+/// order: position, then velocity, then torque; then ZMP, contact, clearance). A joint whose
+/// velocity or effort limit is 0 (not given) gets no such constraint: callers refuse such models
+/// (planner::require_stated_limits). Throws InternalError for a ZMP bound with f_min <= 0.
 std::vector<Constraint> build_constraints(const Model& model, const KernelSet& kernels,
                                           const ConstraintOptions& o);
+
+/// True when G depends on the joint accelerations: on q'' itself or on an output of the dynamics
+/// (torque, base wrench, ZMP, energy); the tip pose depends on q only.
+bool depends_on_acceleration(const Affine& g, int joints, const OutputLayout& layout);
 
 /// Signal numbers (piece_enclosure.hpp).
 inline int signal_q(int joint) { return joint; }

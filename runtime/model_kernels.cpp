@@ -27,22 +27,33 @@ KernelChoice kernel_choice() {
 
 void set_kernel_provider(KernelProvider provider) { installed_provider = provider; }
 
-ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::string& base_dir,
-                                         const std::string& source,
-                                         const std::vector<KernelSet>& available) {
+Model load_chain_model(const ModelReference& ref, const std::string& base_dir,
+                       const std::string& source) {
   namespace fs = std::filesystem;
   const fs::path urdf =
       fs::path(ref.urdf).is_absolute() ? fs::path(ref.urdf) : fs::path(base_dir) / ref.urdf;
-  ModelWithKernels out;
-  out.model = build_chain(load_urdf(urdf.lexically_normal().string()), chain_options(ref));
+  Model model = build_chain(load_urdf(urdf.lexically_normal().string()), chain_options(ref));
   std::vector<std::string> names;
-  for (const ChainJoint& j : out.model.joints) names.push_back(j.name);
+  for (const ChainJoint& j : model.joints) names.push_back(j.name);
   if (!ref.joints.empty() && names != ref.joints) {
     std::string got;
     for (const std::string& n : names) got += (got.empty() ? "" : ", ") + n;
     throw UserError(describe(source, "model.joints", "the chain's joints in order", got,
                              "the URDF changed since the file was written"));
   }
+  return model;
+}
+
+ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::string& base_dir,
+                                         const std::string& source,
+                                         const std::vector<KernelSet>& available) {
+  return with_kernels(load_chain_model(ref, base_dir, source), source, available);
+}
+
+ModelWithKernels with_kernels(Model model, const std::string& source,
+                              const std::vector<KernelSet>& available) {
+  ModelWithKernels out;
+  out.model = std::move(model);
   const KernelChoice choice = kernel_choice();
   const std::string hash = codegen::model_hash(out.model);
   if (choice != KernelChoice::provider_only) out.kernels = find_kernels(available, hash);

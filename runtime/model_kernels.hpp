@@ -33,4 +33,13 @@ ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::s
                                          const std::string& source,
                                          const std::vector<KernelSet>& available);
 
+/// The first half of load_model_with_kernels: the URDF loaded, the chain built and its joint
+/// names checked against the reference (cheap; no kernels looked up or compiled).
+Model load_chain_model(const ModelReference& ref, const std::string& base_dir,
+                       const std::string& source);
+
+/// The second half: the kernels for MODEL, linked (from AVAILABLE) or from the provider.
+ModelWithKernels with_kernels(Model model, const std::string& source,
+                              const std::vector<KernelSet>& available);
+
 }  // namespace safemotion

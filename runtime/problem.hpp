@@ -25,6 +25,18 @@ struct LimitOverride {
   std::optional<double> lower, upper, velocity, effort;
 };
 
+/// A force bound: newtons, or a fraction of the robot's weight (a file's "50%").
+struct ForceBound {
+  double value = 0.0;
+  bool fraction_of_weight = false;
+};
+
+/// The normal-force minimum a ZMP bound comes with when the problem names none: 5 % of the robot's
+/// weight. A positive floor is what makes the ZMP meaningful (the ground can only push); 5 % is
+/// this project's choice, small enough for the paper's steps (their stance foot carries about
+/// half the weight) and large enough that the sole is not about to lift off.
+inline constexpr ForceBound kDefaultNormalMin{0.05, true};
+
 enum class CostKind { Time, Energy };
 enum class MethodKind { Classical, Safe };
 
@@ -56,8 +68,9 @@ struct Problem {
   std::pair<double, double> duration{0.1, 5.0};  // bounds on T, seconds
   std::map<std::string, LimitOverride> limits;   // by joint name; "*" applies to every joint
   std::optional<std::pair<double, double>> zmp_x, zmp_y;  // [min, max], root frame, metres
-  bool zmp_ratio_free = true;                             // the ratio-free ZMP form (with f_z > 0)
-  std::optional<double> clearance;                        // minimum tip height
+  bool zmp_ratio_free = true;                             // the ratio-free ZMP form
+  std::optional<ForceBound> normal_min;  // contact.normal_min: f_z >= it (kDefaultNormalMin)
+  std::optional<double> clearance;       // minimum tip height
   CostKind cost = CostKind::Time;
   Discretisation discretisation;
   SolverSettings solver;

@@ -472,6 +472,27 @@ void parse_zmp(const Reader& r, const Value& v, Problem& p) {
   }
 }
 
+void parse_contact(const Reader& r, const Value& v, Problem& p) {
+  const Block b(r, v, {"normal_min"});
+  if (const Value* x = b.find("normal_min")) {
+    const std::string expected =
+        "a force > 0 in newtons, or a percentage of the robot's weight in (0%, 100%]";
+    if (!x->node.IsScalar() || !numeric_tag(x->node)) r.fail(*x, expected);
+    const std::string text = x->node.Scalar();
+    if (!text.empty() && text.back() == '%') {
+      Value percent = *x;
+      percent.node = YAML::Node(text.substr(0, text.size() - 1));
+      percent.node.SetTag("?");
+      const double f =
+          r.number_where(percent, expected, [](double f) { return f > 0.0 && f <= 100.0; });
+      p.normal_min = ForceBound{f / 100.0, true};
+    } else {
+      p.normal_min =
+          ForceBound{r.number_where(*x, expected, [](double f) { return f > 0.0; }), false};
+    }
+  }
+}
+
 void parse_discretisation(const Reader& r, const Value& v, Discretisation& d) {
   const Block b(r, v, {"method", "grid", "intervals", "splits", "form", "order", "tol"});
   if (const Value* x = b.find("method")) {
@@ -508,8 +529,8 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
                       const std::string& base_dir) {
   const Reader r(source);
   const Block top(r, Value{doc, doc.Mark(), kDocument},
-                  {"model", "trajectory", "boundary", "duration", "limits", "zmp", "clearance",
-                   "cost", "discretisation", "solver", "seed"},
+                  {"model", "trajectory", "boundary", "duration", "limits", "zmp", "contact",
+                   "clearance", "cost", "discretisation", "solver", "seed"},
                   "a mapping (the problem's keys)");
   Problem p;
   p.source = source;
@@ -526,6 +547,7 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   }
   if (const Value* v = top.find("limits")) parse_limits(r, *v, p);
   if (const Value* v = top.find("zmp")) parse_zmp(r, *v, p);
+  if (const Value* v = top.find("contact")) parse_contact(r, *v, p);
   if (const Value* v = top.find("clearance")) p.clearance = r.number(*v, "a number (metres)");
   if (const Value* v = top.find("cost")) {
     p.cost = r.choice(*v, {"time", "energy"}) == 0 ? CostKind::Time : CostKind::Energy;

@@ -71,6 +71,14 @@ ConstraintOptions constraint_options(const Json& doc, const std::string& source)
       o.zmp_ratio_free = form == "ratio_free";
     }
   }
+  if (p.contains("contact")) {
+    const Json& c = p["contact"];
+    if (!c.is_object() || !c.contains("normal_min") || !c["normal_min"].is_number() ||
+        !(c["normal_min"].get<double>() > 0.0))
+      throw UserError(describe(source, "problem.contact",
+                               "{\"normal_min\": a force > 0 in newtons}", c.dump()));
+    o.min_normal_force = c["normal_min"].get<double>();
+  }
   if (p.contains("clearance")) {
     if (!p["clearance"].is_number())
       throw UserError(

@@ -14,7 +14,8 @@
 namespace safemotion {
 
 /// The constraint options a trajectory file's "problem" block states (zmp.x, zmp.y as
-/// [min, max], zmp.form "ratio" or "ratio_free", clearance); limits come from the model.
+/// [min, max], zmp.form "ratio" or "ratio_free", contact.normal_min in newtons (0 when absent),
+/// clearance); limits come from the model.
 ConstraintOptions constraint_options(const nlohmann::ordered_json& doc, const std::string& source);
 
 /// Every signal and constraint of T at normalised time S, from the double kernel.

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "runtime/commands/command.hpp"
-#include "runtime/experiment_table1.hpp"
+#include "runtime/experiments/table1.hpp"
 #include "runtime/experiments/figure_commands.hpp"
 
 namespace safemotion {

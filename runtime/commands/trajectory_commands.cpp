@@ -1,14 +1,19 @@
 // The commands that read a trajectory file: `safeplan eval`, `bound` and `verify` (design notes,
-// section 8). All three check the constraints the file states, with its limit overrides.
+// section 8). All three check the constraints the file states, none looser than the URDF's
+// (planner::document_constraints); verify can take them from a trusted problem file instead.
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
+#include "codegen/model_hash.hpp"
 #include "frontend/errors.hpp"
 #include "runtime/commands/command.hpp"
 #include "runtime/kernel_set.hpp"
 #include "runtime/planner/certify.hpp"
+#include "runtime/planner/integrity.hpp"
 #include "runtime/planner/setup.hpp"
+#include "runtime/problem_file.hpp"
 #include "runtime/trajectory_report.hpp"
 
 namespace safemotion {
@@ -25,7 +30,7 @@ LoadedTrajectory load(const std::string& file) {
   const std::string dir = std::filesystem::path(file).parent_path().string();
   ModelWithKernels mk =
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
-  std::vector<Constraint> constraints = planner::document_constraints(doc, mk, file);
+  std::vector<Constraint> constraints = planner::document_constraints(doc, mk, file).checked;
   return {std::move(doc), std::move(mk), std::move(constraints)};
 }
 
@@ -94,7 +99,7 @@ Command add_bound_command(CLI::App& app) {
 
 Command add_verify_command(CLI::App& app) {
   struct Flags {
-    std::string file;
+    std::string file, problem;
     int samples = 100000;
   };
   auto f = std::make_shared<Flags>();
@@ -102,11 +107,37 @@ Command add_verify_command(CLI::App& app) {
       app.add_subcommand("verify", "dense sampling and guaranteed bounds (exit 0 iff safe)");
   cmd->add_option("TRAJ", f->file, "trajectory file (JSON)")->required();
   cmd->add_option("--samples", f->samples, "dense samples")->check(CLI::Range(2, 1 << 28));
+  cmd->add_option("--problem", f->problem,
+                  "check the constraints of this problem file (one you trust) instead of those "
+                  "the trajectory states");
   return {cmd, [f] {
-            const LoadedTrajectory t = load(f->file);
-            const planner::Verification v =
-                planner::verify_trajectory(t.doc, t.mk, f->file, f->samples);
+            const TrajectoryDocument doc = read_trajectory_file(f->file);
+            const std::string dir = std::filesystem::path(f->file).parent_path().string();
+            Model model = load_chain_model(doc.model, dir.empty() ? "." : dir, f->file);
+            // A certificate made for another model is void: say so before any kernel is
+            // looked up or compiled for this one.
+            if (const std::string stale = planner::stale_model_hash(doc, model); !stale.empty()) {
+              const std::string now = codegen::model_hash(model);
+              const nlohmann::ordered_json report = {
+                  {"file", f->file},
+                  {"certified", false},
+                  {"integrity",
+                   {{"model_hash", {{"file", stale}, {"current", now}, {"match", false}}}}}};
+              std::cout << report.dump(2) << "\n";
+              std::cerr << "verify: the model changed since the certificate was made (model hash "
+                        << stale << " in the file, " << now
+                        << " from the URDF now): plan the motion again for this model\n";
+              return 1;
+            }
+            const ModelWithKernels mk = with_kernels(std::move(model), f->file, shipped_kernels());
+            std::optional<Problem> trusted;
+            if (!f->problem.empty()) trusted = read_problem_file(f->problem);
+            const planner::Verification v = planner::verify_trajectory(
+                doc, mk, f->file, f->samples, {}, trusted ? &*trusted : nullptr);
             std::cout << v.report.dump(2) << "\n";
+            for (const std::string& p : v.problems) std::cerr << "verify: " << p << "\n";
+            for (const auto& line : v.report["coverage"]["not_checked"])
+              std::cerr << "verify: " << line.get<std::string>() << "\n";
             return v.certified ? 0 : 1;
           }};
 }

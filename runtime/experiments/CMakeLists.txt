@@ -2,6 +2,7 @@
 # files, gnuplot scripts and their PNG/SVG, and an animated SVG of the motions.
 add_library(safemotion_experiments
   experiment_files.cpp
+  table1.cpp
   zmp_history.cpp
   zmp_enclosure.cpp
   stick_kinematics.cpp

@@ -59,7 +59,7 @@ ExperimentTrajectory load_experiment_trajectory(const std::string& file) {
   const std::string dir = fs::path(file).parent_path().string();
   ModelWithKernels mk =
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
-  std::vector<Constraint> constraints = planner::document_constraints(doc, mk, file);
+  std::vector<Constraint> constraints = planner::document_constraints(doc, mk, file).checked;
   const ConstraintOptions options = constraint_options(doc.extra, file);
   std::string method;
   const auto m = doc.extra.find("method");

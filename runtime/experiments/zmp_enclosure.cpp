@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "frontend/errors.hpp"
-#include "runtime/experiment_table1.hpp"
+#include "runtime/experiments/table1.hpp"
 #include "runtime/experiments/experiment_files.hpp"
 
 namespace safemotion::experiments {

@@ -1,11 +1,11 @@
 // The paper's figure 4 (`safeplan experiment zmp-enclosure`): the guaranteed enclosure of the
 // ZMP x = -n_y / f_z over K = 6 equal intervals of a trajectory, for several N_b (uniform
 // splitting) and every inclusion form (natural, centred, Taylor of order 2..4; runtime/
-// experiment_table1.hpp), drawn as boxes over the densely sampled ZMP: splitting, and the
+// experiments/table1.hpp), drawn as boxes over the densely sampled ZMP: splitting, and the
 // higher-order forms, tighten the boxes towards the sampled range.
 //
 // Outputs in output_dir: NAME.dat (gnuplot blocks, described in its header), NAME.md (eps of
-// paper eq. 19 per form and N_b, against the actual widths of runtime/experiment_table1.hpp),
+// paper eq. 19 per form and N_b, against the actual widths of runtime/experiments/table1.hpp),
 // NAME.gp, NAME.png, NAME.svg.
 #pragma once
 

@@ -77,7 +77,7 @@ std::string summary_base(const std::string& results) {
 Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
                          const MultistartOptions& options) {
   if (!mk.kernels) throw InternalError("multistart: no kernels for the model");
-  Json problem = planner::problem_json(p);
+  Json problem = planner::problem_json(p, mk.model);
   problem.erase("source");
   const Discretisation& d = p.discretisation;
   // What the runs use: --grid does not change a safe batch; the safe discretisation changes

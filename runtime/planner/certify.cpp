@@ -7,6 +7,7 @@
 
 #include "runtime/input_ranges.hpp"
 #include "runtime/planner/boundary.hpp"
+#include "runtime/planner/integrity.hpp"
 #include "runtime/planner/setup.hpp"
 #include "runtime/trajectory_report.hpp"
 
@@ -208,13 +209,18 @@ Json dense_json(const DenseCheck& d, const std::vector<Constraint>& constraints)
 }
 
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
-                               const std::string& source, int samples, const FineSettings& fine) {
+                               const std::string& source, int samples, const FineSettings& fine,
+                               const Problem* trusted) {
   Verification v;
-  v.constraints = document_constraints(doc, mk, source);
+  const DocumentConstraints dc = trusted ? problem_document_constraints(*trusted, doc, mk, source)
+                                         : document_constraints(doc, mk, source);
+  v.constraints = dc.checked;
   const Trajectory& t = doc.trajectory;
   v.dense = dense_check(*mk.kernels, t, v.constraints, samples);
   v.bounds = fine_bounds(*mk.kernels, t, v.constraints, fine, &v.dense);
-  v.certified = !v.dense.violated && v.bounds.certified;
+  const Integrity integrity = check_integrity(doc, mk, dc, trusted != nullptr);
+  v.problems = integrity.problems;
+  v.certified = !v.dense.violated && v.bounds.certified && integrity.ok;
 
   Json list = Json::array();
   for (size_t c = 0; c < v.constraints.size(); ++c) {
@@ -240,6 +246,9 @@ Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKer
                  {"order", v.bounds.settings.order},
                  {"splits", v.bounds.settings.splits},
                  {"evaluations", v.bounds.evaluations}};
+  if (trusted) r["problem_file"] = trusted->source;
+  r["coverage"] = coverage_json(v.constraints, mk.model, *mk.kernels);
+  r["integrity"] = integrity.report;
   r["constraints"] = list;
 
   // The boundary pose, for information (not part of the safety verdict).

@@ -10,8 +10,9 @@
 //    have it); a bound above the limit is refined by adaptive bisection until it proves the
 //    constraint, finds it violated, or runs out of evaluations.
 //  - verify_trajectory: the two independent checks `safeplan verify` runs on a trajectory file,
-//    with the constraints rebuilt from the file's model and "problem" block: certified safe iff
-//    no sample violates and every fine bound is within its limit.
+//    with the constraints rebuilt from the file's model and "problem" block (no limit looser than
+//    the URDF's) or from a problem file the user trusts: certified safe iff no sample violates,
+//    every fine bound is within its limit, and the file's integrity holds (integrity.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -87,17 +88,20 @@ FineBounds fine_bounds(const KernelSet& kernels, const Trajectory& trajectory,
                        const DenseCheck* dense = nullptr);
 
 struct Verification {
-  std::vector<Constraint> constraints;
+  std::vector<Constraint> constraints;  // the checked set (planner::DocumentConstraints)
+  std::vector<std::string> problems;    // integrity lines (integrity.hpp): each one fails
   DenseCheck dense;
   FineBounds bounds;
   bool certified = false;
   nlohmann::ordered_json report;  // what `safeplan verify` prints
 };
 
-/// The independent check of a trajectory file (DOC, read from SOURCE; MK its model and kernels).
+/// The independent check of a trajectory file (DOC, read from SOURCE; MK its model and kernels)
+/// against the constraints it states, none looser than the URDF's, or against TRUSTED (a problem
+/// file the user gave) when not null; plus the file's integrity (integrity.hpp).
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples,
-                               const FineSettings& fine = {});
+                               const FineSettings& fine = {}, const Problem* trusted = nullptr);
 
 nlohmann::ordered_json certificate_json(const Certificate& c,
                                         const std::vector<Constraint>& constraints);

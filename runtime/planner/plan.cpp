@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "codegen/model_hash.hpp"
 #include "frontend/errors.hpp"
 #include "runtime/planner/setup.hpp"
 
@@ -81,7 +82,10 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   PlanResult r;
   check_problem_against_model(problem, kernels);
   const Model model = apply_limit_overrides(mk.model, problem.limits, problem.source);
-  r.constraints = build_constraints(model, kernels, problem_constraint_options(problem));
+  const ConstraintOptions rows = problem_constraint_options(problem, model);
+  r.constraints = build_constraints(model, kernels, rows);
+  check_constraint_set(r.constraints, model, kernels, rows, problem.degree, problem.source,
+                       "trajectory.degree");
   r.boundary = boundary_equalities(problem, model, kernels);
   PlannerNlp nlp(
       kernels,
@@ -130,10 +134,12 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   for (const ChainJoint& j : mk.model.joints) ref.joints.push_back(j.name);
   TrajectoryDocument doc{ref, trajectory, Json::object()};
   Json& extra = doc.extra;
-  extra["problem"] = problem_json(problem);
+  extra["problem"] = problem_json(problem, model);
   extra["method"] = method_json(problem);
   extra["solver"] = solver_json(r, nlp, settings);
   Json cert = certificate_json(*r.certificate, r.constraints);
+  cert["model_hash"] = codegen::model_hash(mk.model);
+  cert["constraints_hash"] = constraint_set_hash(r.constraints);
   if (!safe) cert["note"] = "computed for a classical plan; not required for its status";
   extra["certificate"] = cert;
   extra["dense_check"] = dense_json(*r.dense, r.constraints);

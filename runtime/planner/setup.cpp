@@ -1,9 +1,12 @@
 #include "runtime/planner/setup.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
+#include "codegen/model_hash.hpp"
 #include "frontend/errors.hpp"
 #include "runtime/trajectory_report.hpp"
 
@@ -104,13 +107,65 @@ void check_problem_against_model(const Problem& problem, const KernelSet& kernel
                  "remove zmp.y, or plan on a 3-D chain (plane: none)"));
 }
 
-ConstraintOptions problem_constraint_options(const Problem& problem) {
+double normal_force_minimum(const std::optional<ForceBound>& bound, const Model& model) {
+  const ForceBound b = bound.value_or(kDefaultNormalMin);
+  return b.fraction_of_weight ? b.value * model.total_mass() * model.gravity : b.value;
+}
+
+ConstraintOptions problem_constraint_options(const Problem& problem, const Model& model) {
   ConstraintOptions o;
   o.zmp_x = problem.zmp_x;
   o.zmp_y = problem.zmp_y;
   o.zmp_ratio_free = problem.zmp_ratio_free;
+  o.min_normal_force = normal_force_minimum(problem.normal_min, model);
   o.clearance = problem.clearance;
   return o;
+}
+
+void check_constraint_set(const std::vector<Constraint>& constraints, const Model& model,
+                          const KernelSet& kernels, const ConstraintOptions& options, int degree,
+                          const std::string& source, const std::string& degree_key) {
+  for (const ChainJoint& j : model.joints) {
+    const auto require = [&](bool wanted, double limit, const char* field, const char* unit) {
+      if (!wanted || limit > 0.0) return;
+      throw UserError(describe(
+          model.urdf_path, "joint " + j.name + " <limit " + field + ">",
+          std::string("a ") + field + " limit > 0 (" + unit + ")",
+          std::string(field) + "=\"" + number(limit) + "\" (no limit: the motion could break it)",
+          std::string("give it in the problem file: limits: {") + j.name + ": {" + field +
+              ": VALUE}}"));
+    };
+    require(options.velocities, j.limits.velocity, "velocity",
+            j.type == JointType::Prismatic ? "m/s" : "rad/s");
+    require(options.torques, j.limits.effort, "effort",
+            j.type == JointType::Prismatic ? "N" : "N m");
+  }
+  const Constraint* dynamic = nullptr;
+  for (const Constraint& c : constraints)
+    if (!dynamic && depends_on_acceleration(c.g, model.nq(), kernels.layout)) dynamic = &c;
+  if (!dynamic) return;
+  if (!(model.total_mass() > 0.0))
+    throw UserError(describe(model.urdf_path, "(model)",
+                             "a chain with mass > 0 for its " + dynamic->kind + " constraints",
+                             "total mass " + number(model.total_mass()) + " kg"));
+  if (degree < 2)
+    throw UserError(describe(
+        source, degree_key,
+        "a spline degree >= 2 for " + dynamic->kind + " constraints (" + dynamic->name +
+            " depends on the joint accelerations)",
+        std::to_string(degree),
+        "a degree-1 spline's velocity jumps at every knot: its acceleration is impulsive there"));
+}
+
+std::string constraint_set_hash(const std::vector<Constraint>& constraints) {
+  std::ostringstream text;
+  text << std::hexfloat;
+  for (const Constraint& c : constraints) {
+    text << c.name << ' ' << c.kind << ' ' << c.limit << ' ' << c.g.offset;
+    for (const auto& [k, w] : c.g.terms) text << ' ' << k << ':' << w;
+    text << '\n';
+  }
+  return codegen::hash_text(text.str());
 }
 
 double tightened_limit(double limit, double margin) {
@@ -155,7 +210,7 @@ NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Co
   return spec;
 }
 
-Json problem_json(const Problem& p) {
+Json problem_json(const Problem& p, const Model& model) {
   Json j = Json::object();
   if (!p.source.empty()) j["source"] = p.source;
   if (p.zmp_x || p.zmp_y) {
@@ -165,6 +220,8 @@ Json problem_json(const Problem& p) {
     z["form"] = p.zmp_ratio_free ? "ratio_free" : "ratio";
     j["zmp"] = z;
   }
+  if (p.zmp_x || p.zmp_y)
+    j["contact"] = {{"normal_min", normal_force_minimum(p.normal_min, model)}};
   if (p.clearance) j["clearance"] = *p.clearance;
   Json limits = Json::object();
   for (const auto& [name, o] : p.limits) {
@@ -205,13 +262,85 @@ std::map<std::string, LimitOverride> limits_from_json(const Json& problem,
   return out;
 }
 
-std::vector<Constraint> document_constraints(const TrajectoryDocument& doc,
-                                             const ModelWithKernels& mk,
-                                             const std::string& source) {
+DocumentConstraints document_constraints(const TrajectoryDocument& doc, const ModelWithKernels& mk,
+                                         const std::string& source) {
   const Json empty = Json::object();
   const Json& problem = doc.extra.contains("problem") ? doc.extra["problem"] : empty;
-  const Model model = apply_limit_overrides(mk.model, limits_from_json(problem, source), source);
-  return build_constraints(model, *mk.kernels, constraint_options(doc.extra, source));
+  const KernelSet& kernels = *mk.kernels;
+  ConstraintOptions stated_options = constraint_options(doc.extra, source);
+  if (stated_options.zmp_y && kernels.layout.zmp_count < 2)
+    throw UserError(describe(source, "problem.zmp.y",
+                             "no y range for a planar chain (its ZMP has x only)", "a y range",
+                             "a planar chain's balance across y cannot be checked"));
+  const double floor = normal_force_minimum(std::nullopt, mk.model);
+  const bool balance = stated_options.zmp_x || stated_options.zmp_y;
+  if (balance && stated_options.min_normal_force == 0.0) stated_options.min_normal_force = floor;
+
+  DocumentConstraints out;
+  const Model stated = apply_limit_overrides(mk.model, limits_from_json(problem, source), source);
+  Model checked = stated;
+  const auto tighter = [&](const std::string& joint, const char* field, double urdf, double& value,
+                           bool looser) {
+    if (!looser) return;
+    out.loosened.push_back("problem.limits: the " + std::string(field) + " limit of " + joint +
+                           " is " + number(value) + ", looser than the URDF's " + number(urdf));
+    value = urdf;
+  };
+  for (size_t i = 0; i < checked.joints.size(); ++i) {
+    const JointLimits& u = mk.model.joints[i].limits;
+    JointLimits& l = checked.joints[i].limits;
+    const std::string& name = checked.joints[i].name;
+    if (u.has_position) {
+      tighter(name, "upper", u.upper, l.upper, l.upper > u.upper);
+      tighter(name, "lower", u.lower, l.lower, l.lower < u.lower);
+    }
+    tighter(name, "velocity", u.velocity, l.velocity, u.velocity > 0.0 && l.velocity > u.velocity);
+    tighter(name, "effort", u.effort, l.effort, u.effort > 0.0 && l.effort > u.effort);
+  }
+  out.options = stated_options;
+  if (balance && stated_options.min_normal_force < floor) {
+    out.loosened.push_back(
+        "problem.contact.normal_min: " + number(stated_options.min_normal_force) +
+        " N, below the default minimum " + number(floor) + " N (" +
+        number(100.0 * kDefaultNormalMin.value) + "% of the weight)");
+    out.options.min_normal_force = floor;
+  }
+  out.stated = build_constraints(stated, kernels, stated_options);
+  out.checked = build_constraints(checked, kernels, out.options);
+  check_constraint_set(out.checked, checked, kernels, out.options, doc.trajectory.basis().degree(),
+                       source, "spline.degree");
+  return out;
+}
+
+DocumentConstraints problem_document_constraints(const Problem& problem,
+                                                 const TrajectoryDocument& doc,
+                                                 const ModelWithKernels& mk,
+                                                 const std::string& source) {
+  const ModelReference& a = problem.model;
+  const ModelReference& b = doc.model;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool same_urdf = fs::equivalent(a.urdf, mk.model.urdf_path, ec);
+  auto sorted = [](std::vector<std::pair<std::string, double>> locks) {
+    std::sort(locks.begin(), locks.end());
+    return locks;
+  };
+  if (!same_urdf || a.root != b.root || a.tip != b.tip || a.plane != b.plane ||
+      sorted(a.locks) != sorted(b.locks))
+    throw UserError(describe(problem.source, "model",
+                             "the trajectory's model (" + mk.model.urdf_path + ", root " + b.root +
+                                 ", tip " + b.tip + ", plane " + b.plane + ", its locks)",
+                             a.urdf + ", root " + a.root + ", tip " + a.tip + ", plane " + a.plane,
+                             "verify a trajectory against the problem it was planned from"));
+  check_problem_against_model(problem, *mk.kernels);
+  DocumentConstraints out;
+  const Model model = apply_limit_overrides(mk.model, problem.limits, problem.source);
+  out.options = problem_constraint_options(problem, model);
+  out.stated = build_constraints(model, *mk.kernels, out.options);
+  out.checked = out.stated;
+  check_constraint_set(out.checked, model, *mk.kernels, out.options,
+                       doc.trajectory.basis().degree(), source, "spline.degree");
+  return out;
 }
 
 PoseTarget pose_target_from_json(const Json& problem, const char* key, const std::string& source) {

@@ -28,8 +28,29 @@ Model apply_limit_overrides(Model model, const std::map<std::string, LimitOverri
 /// component (a 3-D chain). Throws UserError naming problem.source and the key.
 void check_problem_against_model(const Problem& problem, const KernelSet& kernels);
 
-/// The constraint options a problem states (ZMP range and form, clearance).
-ConstraintOptions problem_constraint_options(const Problem& problem);
+/// The normal-force minimum in newtons: BOUND (a fraction of MODEL's weight, or newtons), or
+/// kDefaultNormalMin when the problem names none.
+double normal_force_minimum(const std::optional<ForceBound>& bound, const Model& model);
+
+/// The constraint options a problem states (ZMP range and form with its normal-force minimum,
+/// clearance) for MODEL.
+ConstraintOptions problem_constraint_options(const Problem& problem, const Model& model);
+
+/// What every constraint set must satisfy before it is planned, certified, evaluated or bounded
+/// (each a UserError naming SOURCE, or the URDF, and the key):
+///  - every chain joint has a velocity and an effort limit > 0 when those rows are asked for (a
+///    URDF's velocity="0" or effort="0" means "not given": the problem file must give it);
+///  - a model with torque or balance rows has a total mass > 0;
+///  - DEGREE >= 2 when any row depends on q'' (torque, ZMP, contact): q' of a degree-1 spline jumps
+///    at its knots and q'' is impulsive there, which no bound of q'' on the pieces sees.
+/// DEGREE_KEY names the spline degree in SOURCE ("trajectory.degree", "spline.degree").
+void check_constraint_set(const std::vector<Constraint>& constraints, const Model& model,
+                          const KernelSet& kernels, const ConstraintOptions& options, int degree,
+                          const std::string& source, const std::string& degree_key);
+
+/// SHA-256 of the canonical text of CONSTRAINTS (each row's name, kind, terms, offset and limit,
+/// exact hex): what a certificate was made for.
+std::string constraint_set_hash(const std::vector<Constraint>& constraints);
 
 /// LIMIT tightened by the planning margin: limit - margin * max(1, |limit|).
 double tightened_limit(double limit, double margin);
@@ -45,10 +66,11 @@ std::vector<std::pair<double, double>> control_point_bounds(const Model& model);
 NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Constraint> planning,
                       const BoundaryChoice& boundary);
 
-/// The trajectory file's "problem" block: zmp {x, y, form}, clearance, limits {NAME | all:
+/// The trajectory file's "problem" block: zmp {x, y, form}, contact {normal_min (newtons)},
+/// clearance, limits {NAME | all:
 /// {lower, upper, velocity, effort}}, start and end targets, duration bounds, cyclic mode, spline
 /// size, source. Readable by constraint_options (trajectory_report.hpp) and limits_from_json.
-nlohmann::ordered_json problem_json(const Problem& problem);
+nlohmann::ordered_json problem_json(const Problem& problem, const Model& model);
 
 /// The limit overrides of a "problem" block (its "limits" key, "all" for every joint, as the
 /// "*" entry; none when absent). Throws
@@ -56,11 +78,32 @@ nlohmann::ordered_json problem_json(const Problem& problem);
 std::map<std::string, LimitOverride> limits_from_json(const nlohmann::ordered_json& problem,
                                                       const std::string& source);
 
-/// The constraints with their real limits that a trajectory document states: the model's limits
-/// with the "problem" block's overrides, its ZMP and clearance options (what `safeplan eval`,
-/// `bound` and `verify` check).
-std::vector<Constraint> document_constraints(const TrajectoryDocument& doc,
-                                             const ModelWithKernels& mk, const std::string& source);
+/// The constraints of a trajectory document, with their real limits.
+struct DocumentConstraints {
+  /// What the file states: the URDF's limits with the "problem" block's overrides, its ZMP,
+  /// contact and clearance options. The certificate in the file was made for these.
+  std::vector<Constraint> stated;
+  /// The same rows with no limit looser than the robot's: each override (and the normal-force
+  /// minimum) may only tighten the URDF's limits (and kDefaultNormalMin). What eval, bound and
+  /// verify check.
+  std::vector<Constraint> checked;
+  /// One line for each override that would loosen a limit (verify fails on any).
+  std::vector<std::string> loosened;
+  ConstraintOptions options;  // of the checked rows
+};
+
+/// The constraints a trajectory document states and those checked for it (see above); runs
+/// check_constraint_set with the spline's degree. A zmp.y bound on a planar chain is a UserError.
+DocumentConstraints document_constraints(const TrajectoryDocument& doc, const ModelWithKernels& mk,
+                                         const std::string& source);
+
+/// The constraints PROBLEM (a problem file the user trusts) states for the document's
+/// trajectory (read from SOURCE): stated and checked are the same, nothing is loosened. Throws
+/// UserError naming the problem file when its model is not the document's.
+DocumentConstraints problem_document_constraints(const Problem& problem,
+                                                 const TrajectoryDocument& doc,
+                                                 const ModelWithKernels& mk,
+                                                 const std::string& source);
 
 /// The start and end targets of a "problem" block (unset when absent).
 PoseTarget pose_target_from_json(const nlohmann::ordered_json& problem, const char* key,

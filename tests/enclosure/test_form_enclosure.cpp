@@ -174,6 +174,7 @@ const Chain& chain_named(const std::string& name) {
     o.zmp_x = std::make_pair(-0.04, 0.068);
     o.zmp_y = std::make_pair(-0.03, 0.03);
     o.zmp_ratio_free = ratio_free;
+    o.min_normal_force = 1.0;
     o.clearance = 0.0;
     for (const Constraint& k : build_constraints(c->mk.model, c->kernels(), o)) {
       c->gs.push_back(k.g);

@@ -32,7 +32,7 @@ set_tests_properties(performance.smoke PROPERTIES LABELS performance TIMEOUT 120
 # smallest N_b reaching eps <= 0.34 %, and the ZMP alone. The smoke test uses a coarse reference
 # (--quick) and runs each benchmark briefly.
 add_executable(bench_bounds bench_bounds.cpp)
-target_link_libraries(bench_bounds PRIVATE safemotion_shipped benchmark::benchmark)
+target_link_libraries(bench_bounds PRIVATE safemotion_shipped safemotion_experiments benchmark::benchmark)
 target_compile_definitions(bench_bounds PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME performance.bounds_smoke COMMAND bench_bounds --quick --benchmark_min_time=0.01)
 set_tests_properties(performance.bounds_smoke PROPERTIES LABELS performance TIMEOUT 300)

@@ -10,7 +10,7 @@
 //                        mean eps <= 0.34 %, and natural at N_b = 128
 //
 // eps is the paper's eq. 19 against actual widths from 2^15 sub-intervals (runtime/
-// experiment_table1.hpp). Counters: eps_max_pct (worst function and interval), eps_mean_pct
+// experiments/table1.hpp). Counters: eps_max_pct (worst function and interval), eps_mean_pct
 // (worst function, mean over the intervals), N_b, pieces (enclosures per call). After the runs
 // the figures of docs/TABLE1.md are printed, met or missed, from the times just measured (the
 // speed-up from CPU times, which do not grow when other processes compete for the cores).
@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/experiment_table1.hpp"
+#include "runtime/experiments/table1.hpp"
 
 namespace safemotion::bench {
 namespace {

@@ -4,12 +4,24 @@ add_executable(test_planner
   test_dense_bfgs.cpp
   test_nlp.cpp
   test_plan.cpp
+  test_constraint_set.cpp
 )
 target_include_directories(test_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_planner PRIVATE safemotion_planner safemotion_shipped GTest::gtest_main)
 target_compile_definitions(test_planner PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_planner TEST_PREFIX "planner." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS planner)
+
+# safeplan on files that would certify what the robot cannot do: relaxed limits, dropped rows,
+# tampered certificates, a changed model, degree 1, zero URDF limits.
+add_executable(test_verify_integrity test_verify_integrity.cpp)
+target_link_libraries(test_verify_integrity PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_verify_integrity PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SAFEPLAN_EXECUTABLE="$<TARGET_FILE:safeplan>")
+add_dependencies(test_verify_integrity safeplan)
+# One process for all its cases: they share one plan of the 5 cm step.
+add_test(NAME planner.verify_integrity COMMAND test_verify_integrity)
+set_tests_properties(planner.verify_integrity PROPERTIES LABELS planner TIMEOUT 300)
 
 # The planner's figures (median solve time, iterations, evaluations over seeds); not a test.
 add_executable(planner_figures planner_figures.cpp)

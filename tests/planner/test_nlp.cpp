@@ -33,7 +33,7 @@ std::unique_ptr<Built> build(const Problem& p) {
   b->problem = p;
   b->mk = step_model(p);
   b->model = apply_limit_overrides(b->mk.model, p.limits, p.source);
-  b->constraints = build_constraints(b->model, *b->mk.kernels, problem_constraint_options(p));
+  b->constraints = build_constraints(b->model, *b->mk.kernels, problem_constraint_options(p, b->model));
   b->boundary = boundary_equalities(p, b->model, *b->mk.kernels);
   b->nlp = std::make_unique<PlannerNlp>(
       *b->mk.kernels,

@@ -56,7 +56,8 @@ double pose_residual_at(const TrajectoryDocument& doc, const ModelWithKernels& m
 
 /// Writes the result, reads it back and checks the boundary pose at both ends to 1e-8 and the
 /// independent verification. Returns the verification.
-Verification check_file(const PlanResult& r, const Problem& p, const TempDir& dir) {
+Verification check_file(const PlanResult& r, const Problem& p, const TempDir& dir,
+                        const Problem* trusted = nullptr) {
   const std::string path = (dir.path / "traj.json").string();
   write_plan(path, r);
   const TrajectoryDocument doc = read_trajectory_file(path);
@@ -79,7 +80,7 @@ Verification check_file(const PlanResult& r, const Problem& p, const TempDir& di
     EXPECT_TRUE(doc.extra.contains(block)) << block;
   EXPECT_EQ(doc.extra["solver"]["status"], r.solve.status);
   EXPECT_EQ(doc.extra["solver"]["end_equalities_implied"], true);
-  return verify_trajectory(doc, file_mk, path, 100000);
+  return verify_trajectory(doc, file_mk, path, 100000, {}, trusted);
 }
 
 void expect_solved(const PlanResult& r) {
@@ -107,7 +108,9 @@ TEST(Plan, ClassicalTimeSolves) {
 
 TEST(Plan, SafeTimeSolvesCertifiesAndVerifies) {
   Problem p = small(MethodKind::Safe, CostKind::Time);
-  p.limits["*"].velocity = 6.0;  // travels through the file's problem block to verify
+  // Looser than the URDF's 5 rad/s: the plan keeps it, and so does verify when it is given the
+  // problem file, but verify on its own checks the URDF's limit and refuses the loosening.
+  p.limits["*"].velocity = 6.0;
   const ModelWithKernels mk = step_model(p);
   const PlanResult r = plan(p, mk);
   expect_solved(r);
@@ -117,7 +120,7 @@ TEST(Plan, SafeTimeSolvesCertifiesAndVerifies) {
   EXPECT_EQ(r.certificate->entries.size(), 5 * r.constraints.size());
   EXPECT_GT(r.counters.interval_evaluations, 0);
   TempDir dir;
-  const Verification v = check_file(r, p, dir);
+  const Verification v = check_file(r, p, dir, &p);
   EXPECT_TRUE(v.certified) << v.report.dump(2);
   EXPECT_FALSE(v.dense.violated);
   EXPECT_EQ(v.dense.samples, 100000);
@@ -128,6 +131,12 @@ TEST(Plan, SafeTimeSolvesCertifiesAndVerifies) {
       saw_velocity = true;
     }
   EXPECT_TRUE(saw_velocity);
+
+  const Verification untrusted = check_file(r, p, dir);
+  EXPECT_FALSE(untrusted.certified) << untrusted.report.dump(2);
+  EXPECT_EQ(untrusted.report["integrity"]["loosened"].size(), mk.model.joints.size());
+  for (const Constraint& c : untrusted.constraints)
+    if (c.kind == "velocity") EXPECT_EQ(c.limit, 5.0) << c.name;
 }
 
 // The energy-minimum of T in [1, 5] is the shortest step, T = 1, with E = 0.114765 for both

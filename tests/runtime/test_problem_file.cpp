@@ -114,6 +114,7 @@ boundary:
   end: {}
 duration: [0.5, 2.5]
 zmp: {x: [-0.1, 0.1], y: [-0.02, 0.03], form: ratio}
+contact: {normal_min: 42.5}
 clearance: 0.01
 cost: energy
 discretisation: {method: classical, grid: 30, intervals: 8, splits: 64, form: taylor, order: 3,
@@ -135,6 +136,9 @@ seed: 18446744073709551615
   EXPECT_EQ(p.zmp_x, std::make_pair(-0.1, 0.1));
   EXPECT_EQ(p.zmp_y, std::make_pair(-0.02, 0.03));
   EXPECT_FALSE(p.zmp_ratio_free);
+  ASSERT_TRUE(p.normal_min.has_value());
+  EXPECT_EQ(p.normal_min->value, 42.5);
+  EXPECT_FALSE(p.normal_min->fraction_of_weight);
   EXPECT_EQ(p.clearance, 0.01);
   EXPECT_EQ(p.cost, CostKind::Energy);
   EXPECT_EQ(p.discretisation.method, MethodKind::Classical);
@@ -149,6 +153,15 @@ seed: 18446744073709551615
   EXPECT_EQ(p.solver.restarts, 0);
   EXPECT_EQ(p.solver.margin, 0.0);
   EXPECT_EQ(p.seed, 18446744073709551615u);
+}
+
+TEST(ProblemFile, NormalForceMinimumAsAPercentageOfTheWeight) {
+  const Problem p = parse_text(std::string(kModel) + "zmp: {x: [-0.04, 0.068]}\n" +
+                               "contact: {normal_min: 50%}\n");
+  ASSERT_TRUE(p.normal_min.has_value());
+  EXPECT_EQ(p.normal_min->value, 0.5);
+  EXPECT_TRUE(p.normal_min->fraction_of_weight);
+  EXPECT_FALSE(parse_text(kModel).normal_min.has_value());
 }
 
 TEST(ProblemFile, LimitOverridesForAllJointsAndPerJoint) {
@@ -301,6 +314,15 @@ const Malformed kMalformed[] = {
     {"zmp_form_unknown",
      "zmp.form: expected one of ratio or ratio_free, got 'ratio-free'; hint: did you mean "
      "ratio_free?"},
+    {"contact_normal_min_zero",
+     "contact.normal_min: expected a force > 0 in newtons, or a percentage of the robot's weight "
+     "in (0%, 100%], got 0"},
+    {"contact_normal_min_percent_over",
+     "contact.normal_min: expected a force > 0 in newtons, or a percentage of the robot's weight "
+     "in (0%, 100%], got 150"},
+    {"contact_normal_min_text",
+     "contact.normal_min: expected a force > 0 in newtons, or a percentage of the robot's weight "
+     "in (0%, 100%], got 'half'"},
     {"cost_unknown", "cost: expected one of time or energy, got 'speed'"},
     {"method_unknown", "discretisation.method: expected one of classical or safe, got 'exact'"},
     {"grid_too_small", "discretisation.grid: expected an integer >= 2, got '1'"},

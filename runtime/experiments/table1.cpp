@@ -1,4 +1,4 @@
-#include "runtime/experiment_table1.hpp"
+#include "runtime/experiments/table1.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "frontend/errors.hpp"
+#include "runtime/planner/setup.hpp"
 #include "runtime/trajectory_report.hpp"
 
 namespace safemotion {
@@ -217,7 +218,8 @@ Table1Problem load_table1_problem(const std::string& file,
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, available);
   auto inputs = std::make_unique<InputEnclosures>(doc.trajectory);
 
-  const ConstraintOptions problem = constraint_options(doc.extra, file);
+  const planner::DocumentConstraints stated = planner::document_constraints(doc, mk, file);
+  const ConstraintOptions& problem = stated.options;
   if (!problem.zmp_x)
     throw UserError(describe(file, "problem.zmp.x", "the sole's ZMP range [min, max]", "nothing",
                              "Table I bounds the ZMP x constraints"));
@@ -228,9 +230,10 @@ Table1Problem load_table1_problem(const std::string& file,
   rf.positions = rf.velocities = rf.torques = false;
   rf.zmp_x = problem.zmp_x;
   rf.zmp_ratio_free = true;
+  rf.min_normal_force = problem.min_normal_force;
   FunctionSet ratio_free =
       constraint_set("zmp_ratio_free", build_constraints(mk.model, *mk.kernels, rf));
-  FunctionSet all = constraint_set("all", build_constraints(mk.model, *mk.kernels, problem));
+  FunctionSet all = constraint_set("all", stated.checked);
   return Table1Problem{std::move(doc), std::move(mk),         std::move(inputs),
                        std::move(zmp), std::move(ratio_free), std::move(all)};
 }

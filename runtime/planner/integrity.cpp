@@ -1,0 +1,151 @@
+#include "runtime/planner/integrity.hpp"
+
+#include <map>
+#include <set>
+
+#include "codegen/model_hash.hpp"
+
+namespace safemotion::planner {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string text_of(const Json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
+}
+
+Json hash_json(const std::string& recorded, const std::string& current) {
+  Json j = {{"file", recorded.empty() ? Json(nullptr) : Json(recorded)}, {"current", current}};
+  j["match"] = recorded.empty() ? Json(nullptr) : Json(recorded == current);
+  return j;
+}
+
+// Why a certificate that claims "certified" does not support the claim ("" when it does).
+std::string claim_problem(const Json& cert, const std::vector<Constraint>& stated) {
+  if (!cert.is_object() || !cert.contains("entries") || !cert["entries"].is_array())
+    return "no certificate entries";
+  if (!cert.contains("intervals") || !cert["intervals"].is_number_integer() ||
+      cert["intervals"].get<long>() < 1)
+    return "no interval count";
+  const long intervals = cert["intervals"].get<long>();
+  std::map<std::string, double> limit;
+  for (const Constraint& c : stated) limit[c.name] = c.limit;
+  std::map<std::string, std::set<long>> seen;
+  for (const Json& e : cert["entries"]) {
+    if (!e.is_object() || !e.contains("constraint") || !e["constraint"].is_string() ||
+        !e.contains("bound") || !e["bound"].is_number() || !e.contains("limit") ||
+        !e["limit"].is_number() || !e.contains("interval") || !e["interval"].is_number_integer())
+      return "a malformed entry " + e.dump();
+    const std::string name = e["constraint"].get<std::string>();
+    const auto it = limit.find(name);
+    if (it == limit.end()) return "an entry for " + name + ", which the file does not state";
+    if (e["limit"].get<double>() != it->second)
+      return "the entry for " + name + " has limit " + e["limit"].dump() + ", the file states " +
+             Json(it->second).dump();
+    if (!(e["bound"].get<double>() <= it->second))
+      return "the entry for " + name + " on interval " + e["interval"].dump() + " has bound " +
+             e["bound"].dump() + " > limit " + e["limit"].dump();
+    seen[name].insert(e["interval"].get<long>());
+  }
+  for (const Constraint& c : stated) {
+    const std::set<long>& k = seen[c.name];
+    if (static_cast<long>(k.size()) != intervals || *k.begin() != 0 || *k.rbegin() != intervals - 1)
+      return "no entry for " + c.name + " on some of the " + std::to_string(intervals) +
+             " intervals";
+  }
+  return "";
+}
+
+bool claims_certified(const Json& extra) {
+  const auto yes = [](const Json& j) { return j.is_boolean() && j.get<bool>(); };
+  if (extra.contains("certified") && yes(extra["certified"])) return true;
+  return extra.contains("certificate") && extra["certificate"].is_object() &&
+         extra["certificate"].contains("certified") && yes(extra["certificate"]["certified"]);
+}
+
+}  // namespace
+
+std::string stale_model_hash(const TrajectoryDocument& doc, const Model& model) {
+  const Json empty = Json::object();
+  const Json& cert = doc.extra.contains("certificate") ? doc.extra["certificate"] : empty;
+  const std::string recorded = text_of(cert, "model_hash");
+  return recorded.empty() || recorded == codegen::model_hash(model) ? "" : recorded;
+}
+
+Integrity check_integrity(const TrajectoryDocument& doc, const ModelWithKernels& mk,
+                          const DocumentConstraints& constraints, bool trusted) {
+  Integrity out;
+  const Json empty = Json::object();
+  const Json& cert = doc.extra.contains("certificate") ? doc.extra["certificate"] : empty;
+  const std::string model_file = text_of(cert, "model_hash");
+  const std::string model_now = codegen::model_hash(mk.model);
+  const std::string set_file = text_of(cert, "constraints_hash");
+  const std::string set_now = constraint_set_hash(constraints.stated);
+  out.report["model_hash"] = hash_json(model_file, model_now);
+  out.report["constraints_hash"] = hash_json(set_file, set_now);
+  if (!model_file.empty() && model_file != model_now) {
+    out.ok = false;
+    out.problems.push_back("the model changed since the certificate was made (model hash " +
+                           model_file + " in the file, " + model_now + " from the URDF now)");
+  }
+  if (!set_file.empty() && set_file != set_now) {
+    const std::string line =
+        std::string("the constraint set differs from the one the certificate was made for") +
+        (trusted ? " (checked against the given problem file)" : " (the file was edited)");
+    if (!trusted) out.ok = false;
+    out.problems.push_back(line);
+  }
+  if (claims_certified(doc.extra)) {
+    const std::string why = claim_problem(cert, constraints.stated);
+    out.report["claim"] = why.empty() ? "certified, and the certificate supports it" : why;
+    if (!why.empty()) {
+      out.ok = false;
+      out.problems.push_back("the file claims \"certified\", but its certificate has " + why);
+    }
+  } else {
+    out.report["claim"] = "not certified";
+  }
+  out.report["loosened"] = constraints.loosened;
+  for (const std::string& l : constraints.loosened) {
+    out.ok = false;
+    out.problems.push_back(l + " (pass --problem FILE to verify against a problem you trust)");
+  }
+  return out;
+}
+
+Json coverage_json(const std::vector<Constraint>& checked, const Model& model,
+                   const KernelSet& kernels) {
+  std::map<std::string, int> rows;
+  for (const Constraint& c : checked) ++rows[c.kind];
+  const auto has = [&](const std::string& prefix) {
+    for (const Constraint& c : checked)
+      if (c.name.rfind(prefix, 0) == 0) return true;
+    return false;
+  };
+  Json yes = Json::array(), no = Json::array();
+  std::string continuous;
+  for (const ChainJoint& j : model.joints)
+    if (!j.limits.has_position) continuous += (continuous.empty() ? "" : ", ") + j.name;
+  const auto family = [&](const std::string& kind, const std::string& words, bool present,
+                          const std::string& why_not) {
+    if (present)
+      yes.push_back(words + " (" + std::to_string(rows[kind]) + " rows)");
+    else
+      no.push_back(words + " not checked: " + why_not);
+  };
+  family("position", "joint position limits", rows["position"] > 0, "no joint has a range");
+  if (!continuous.empty() && rows["position"] > 0)
+    no.push_back("joint position limits of " + continuous + " not checked: continuous joints");
+  family("velocity", "joint velocity limits", rows["velocity"] > 0, "none stated");
+  family("torque", "joint torque limits", rows["torque"] > 0, "none stated");
+  family("zmp", "balance: the ZMP along x", has("zmp_x"), "the file has no zmp.x bound");
+  if (kernels.layout.zmp_count > 1)
+    family("zmp", "balance: the ZMP along y", has("zmp_y"), "the file has no zmp.y bound");
+  family("contact", "contact: normal force minimum", rows["contact"] > 0,
+         "the file has no zmp block (balance not checked)");
+  no.push_back("contact: friction not checked: no friction rows yet");
+  family("clearance", "swing-tip clearance", rows["clearance"] > 0, "the file has no clearance");
+  return {{"checked", yes}, {"not_checked", no}};
+}
+
+}  // namespace safemotion::planner
