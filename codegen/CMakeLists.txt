@@ -11,6 +11,7 @@ add_library(safemotion_codegen
   passes/pair_sincos.cpp
   pipeline.cpp
   interpreter.cpp
+  sha256.cpp
   model_hash.cpp
   generate.cpp
   emit/kernel_source.cpp

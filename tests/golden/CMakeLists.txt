@@ -32,3 +32,9 @@ target_link_libraries(test_determinism PRIVATE safemotion_codegen ${TINYXML_LIBR
 target_compile_definitions(test_determinism PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_determinism TEST_PREFIX "determinism." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS determinism)
+
+# SHA-256, the hash that matches kernels to a model (codegen/sha256.hpp).
+add_executable(test_sha256 test_sha256.cpp)
+target_link_libraries(test_sha256 PRIVATE safemotion_codegen GTest::gtest_main)
+gtest_discover_tests(test_sha256 TEST_PREFIX "hash." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS determinism)
