@@ -1,10 +1,28 @@
 #include "codegen/model_hash.hpp"
 
-#include <cstdint>
 #include <cstdio>
+
+#include "codegen/sha256.hpp"
 
 namespace safemotion::codegen {
 namespace {
+
+/// NAME in double quotes, with '"', '\', control bytes and bytes above 0x7e as \xHH: names come
+/// from the URDF and may hold spaces, quotes or newlines, and must not be able to pass for the
+/// fields that follow them (two different models must never write the same text).
+std::string quoted(const std::string& name) {
+  std::string s = "\"";
+  for (unsigned char c : name) {
+    if (c == '"' || c == '\\' || c < 0x20 || c > 0x7e) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      s += buf;
+    } else {
+      s += static_cast<char>(c);
+    }
+  }
+  return s + "\"";
+}
 
 void put(std::string& s, double v) {
   char buf[40];
@@ -25,12 +43,12 @@ void put(std::string& s, const Transform<double>& t) {
 }  // namespace
 
 std::string canonical_model_text(const Model& m) {
-  std::string s = "safemotion-model/1\nrobot " + m.robot_name + "\nroot " + m.options.root +
-                  "\ntip " + m.options.tip + "\ngravity";
+  std::string s = "safemotion-model/2\nrobot " + quoted(m.robot_name) + "\nroot " +
+                  quoted(m.options.root) + "\ntip " + quoted(m.options.tip) + "\ngravity";
   put(s, m.gravity);
   s += "\n";
   for (const ChainJoint& j : m.joints) {
-    s += "joint " + j.name + " " + j.urdf_type + (j.reversed ? " reversed" : " forward");
+    s += "joint " + quoted(j.name) + " " + j.urdf_type + (j.reversed ? " reversed" : " forward");
     put(s, j.placement);
     put(s, j.axis);
     put(s, j.limits.lower);
@@ -50,7 +68,7 @@ std::string canonical_model_text(const Model& m) {
   put(s, m.tip_placement);
   s += "\n";
   for (const LockedJoint& l : m.locked) {
-    s += "locked " + l.name;
+    s += "locked " + quoted(l.name);
     put(s, l.value);
     s += "\n";
   }
@@ -59,12 +77,6 @@ std::string canonical_model_text(const Model& m) {
 
 std::string model_hash(const Model& m) { return hash_text(canonical_model_text(m)); }
 
-std::string hash_text(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::string hash_text(const std::string& text) { return sha256_hex(text); }
 
 }  // namespace safemotion::codegen

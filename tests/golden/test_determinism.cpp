@@ -220,11 +220,35 @@ TEST(ModelHash, DifferentModelsHashDifferently) {
                       codegen::model_hash(model_from_file(reversed)));
 
   for (size_t i = 0; i < hashes.size(); ++i) {
-    EXPECT_EQ(hashes[i].second.size(), 16u) << hashes[i].first;
+    EXPECT_EQ(hashes[i].second.size(), 64u) << hashes[i].first;
     for (size_t j = i + 1; j < hashes.size(); ++j)
       EXPECT_NE(hashes[i].second, hashes[j].second)
           << hashes[i].first << " and " << hashes[j].first << " hash the same";
   }
+}
+
+// Names come from the URDF and may hold anything, newlines included: written unquoted, a name
+// could pass for the fields after it, and two different models would share their canonical text
+// (and so their hash, and the kernels matched by both).
+TEST(ModelHash, NamesCannotPassForOtherFields) {
+  const Model base = model_from_file(cases()[1]);
+  Model two_locks = base, one_lock = base;
+  two_locks.locked = {{"a", 0.1, false, "--lock"}, {"b", 0.2, false, "--lock"}};
+  one_lock.locked = {{"a 0x1.999999999999ap-4\nlocked b", 0.2, false, "--lock"}};
+  Model split_robot = base, split_root = base;
+  split_robot.robot_name = "r\nroot x";
+  split_robot.options.root = "y";
+  split_root.robot_name = "r";
+  split_root.options.root = "x\nroot y";
+  Model quote = base;
+  quote.joints[0].name = "x\" revolute";
+  for (const auto& [first, second] :
+       {std::pair(&two_locks, &one_lock), std::pair(&split_robot, &split_root)}) {
+    EXPECT_NE(codegen::canonical_model_text(*first), codegen::canonical_model_text(*second));
+    EXPECT_NE(codegen::model_hash(*first), codegen::model_hash(*second));
+  }
+  const std::string text = codegen::canonical_model_text(quote);
+  EXPECT_NE(text.find("joint \"x\\x22 revolute\" "), std::string::npos) << text;
 }
 
 TEST(ModelHash, ShippedManifestsCarryTheHashOfTheirModel) {
