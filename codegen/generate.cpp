@@ -18,7 +18,8 @@ std::vector<GeneratedFile> generate_kernels(const Model& model, const Compiled& 
   KernelSource k;
   k.name = name;
   k.generator = kGeneratorVersion;
-  k.input_hash = model_hash(model);
+  k.model_text = canonical_model_text(model);
+  k.input_hash = hash_text(k.model_text);
   k.command = command;
   for (const ChainJoint& j : model.joints) k.joint_names.push_back(j.name);
   k.program = &compiled.program;

@@ -21,9 +21,9 @@ OutputLayout output_layout(int joints, int outputs) {
 }
 
 const KernelSet* find_kernels(const std::vector<KernelSet>& available,
-                              const std::string& model_hash) {
+                              const std::string& model_hash, const std::string& model_text) {
   for (const KernelSet& k : available)
-    if (k.model_hash == model_hash) return &k;
+    if (k.model_hash == model_hash && k.model_text == model_text) return &k;
   return nullptr;
 }
 

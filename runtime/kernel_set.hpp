@@ -26,6 +26,7 @@ struct OutputLayout {
 struct KernelSet {
   std::string name;
   std::string model_hash;  // of the normalised chain model the kernels were generated from
+  std::string model_text;  // that model's canonical text (codegen::canonical_model_text)
   int joints = 0;
   ValuesFn values = nullptr;
   JacobianFn jacobian = nullptr;
@@ -43,8 +44,10 @@ OutputLayout output_layout(int joints, int outputs);
 /// The kernel sets linked into this program (generated/; defined in safemotion_shipped).
 const std::vector<KernelSet>& shipped_kernels();
 
-/// The set in AVAILABLE generated from the model with this hash, or null.
+/// The set in AVAILABLE generated from the model with this hash and this canonical text, or
+/// null. The text is compared in full, so that kernels are never used for another model even if
+/// a crafted model shared the hash of theirs.
 const KernelSet* find_kernels(const std::vector<KernelSet>& available,
-                              const std::string& model_hash);
+                              const std::string& model_hash, const std::string& model_text);
 
 }  // namespace safemotion

@@ -44,15 +44,20 @@ ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::s
                              "the URDF changed since the file was written"));
   }
   const KernelChoice choice = kernel_choice();
-  const std::string hash = codegen::model_hash(out.model);
-  if (choice != KernelChoice::provider_only) out.kernels = find_kernels(available, hash);
+  const std::string text = codegen::canonical_model_text(out.model);
+  const std::string hash = codegen::hash_text(text);
+  if (choice != KernelChoice::provider_only) out.kernels = find_kernels(available, hash, text);
   if (!out.kernels && choice != KernelChoice::linked_only && installed_provider)
     out.kernels = installed_provider(out.model, source);
   if (!out.kernels) {
     const std::string aot_hint = "build a planner for it with safemotion_add_planner (docs/AOT.md)";
+    std::string got = "model hash " + hash + " (no shipped kernel set matches)";
+    for (const KernelSet& k : available)
+      if (k.model_hash == hash)
+        got = "model hash " + hash + " (the shipped kernel set " + k.name +
+              " has this hash but was generated from a model with another canonical text)";
     throw UserError(describe(
-        source, "model", "a model with compiled kernels",
-        "model hash " + hash + " (no shipped kernel set matches)",
+        source, "model", "a model with compiled kernels", got,
         choice == KernelChoice::linked_only
             ? "SAFEMOTION_KERNELS=aot turns off just-in-time kernels (docs/JIT.md): unset it, or " +
                   aot_hint

@@ -43,10 +43,23 @@ std::string output_statements(const KernelSource& k) {
 
 std::string emit_double_kernel(const KernelSource& k) {
   std::string s = banner(k, "every output at one state, in double");
-  s += "#include <cmath>\n\n#include \"" + k.name + ".h\"\n\n";
+  s += "#include <cmath>\n#include <string>\n\n#include \"" + k.name + ".h\"\n\n";
   s += "namespace {\ninline double square(double x) { return x * x; }\n}  // namespace\n\n";
   s += "extern \"C\" const char* " + k.name + "_model_hash(void) { return \"" + k.input_hash +
        "\"; }\n\n";
+  s += "// The canonical model text the hash is computed from (codegen/model_hash.cpp): the\n"
+       "// kernels are used for a model only when both are the model's own.\n";
+  s += "extern \"C\" const char* " + k.name + "_model_text(void) {\n";
+  s += "  static const char* const pieces[] = {\n";
+  s += string_literal_lines(k.model_text, "      ");
+  s += "  };\n";
+  s += "  static const std::string text = [] {\n";
+  s += "    std::string s;\n";
+  s += "    for (const char* piece : pieces) s += piece;\n";
+  s += "    return s;\n";
+  s += "  }();\n";
+  s += "  return text.c_str();\n";
+  s += "}\n\n";
   s += "extern \"C\" void " + k.name + "_values(const double* in, double* out) {\n";
   s += "  using std::cos;\n  using std::sin;\n";
   s += value_statements(k, "double");

@@ -11,7 +11,8 @@ namespace safemotion::codegen {
 /// NAME.h: sizes and the extern "C" entry points of every kernel.
 std::string emit_header(const KernelSource& k);
 
-/// NAME_values.cpp: void NAME_values(const double* in, double* out).
+/// NAME_values.cpp: void NAME_values(const double* in, double* out), and NAME_model_hash() and
+/// NAME_model_text(), the hash and the canonical text of the model the kernels were made from.
 std::string emit_double_kernel(const KernelSource& k);
 
 /// NAME_jacobian.cpp: void NAME_jacobian(const double* in, double* out, double* jacobian), the

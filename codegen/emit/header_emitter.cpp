@@ -19,6 +19,7 @@ std::string emit_header(const KernelSource& k) {
   s += "};\n\n";
   s += "extern \"C\" {\n";
   s += "const char* " + k.name + "_model_hash(void);\n";
+  s += "const char* " + k.name + "_model_text(void);\n";
   s += "void " + k.name + "_values(const double* in, double* out);\n";
   s += "void " + k.name + "_jacobian(const double* in, double* out, double* jacobian);\n";
   s += "void " + k.name + "_interval(const safemotion::Interval* in, safemotion::Interval* out);\n";

@@ -29,6 +29,46 @@ std::string decimal(double v) {
   return buf;
 }
 
+namespace {
+
+std::string escaped(const std::string& piece) {
+  std::string s;
+  for (unsigned char c : piece) {
+    if (c == '\n') {
+      s += "\\n";
+    } else if (c == '"' || c == '\\' || c == '?') {
+      // '?' too: two in a row could start a trigraph for a compiler in C++14 mode.
+      s += '\\';
+      s += static_cast<char>(c);
+    } else if (c < 0x20 || c > 0x7e) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\%03o", c);
+      s += buf;
+    } else {
+      s += static_cast<char>(c);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string string_literal_lines(const std::string& text, const std::string& indent) {
+  std::string s;
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t newline = text.find('\n', at);
+    size_t end = newline == std::string::npos ? text.size() : newline + 1;
+    if (end - at > kLiteralPieceBytes) {
+      const size_t space = text.rfind(' ', at + kLiteralPieceBytes - 1);
+      end = space != std::string::npos && space > at ? space : at + kLiteralPieceBytes;
+    }
+    s += indent + "\"" + escaped(text.substr(at, end - at)) + "\",\n";
+    at = end;
+  }
+  return s;
+}
+
 std::string input_comment(const KernelSource& k, int input) {
   const std::string& name = k.program->inputs[input];
   const int n = static_cast<int>(k.joint_names.size());

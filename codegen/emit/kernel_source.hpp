@@ -2,6 +2,7 @@
 // that ties the file to its input, and the joint names to put in comments.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@ struct KernelSource {
   std::string name;                      // C identifier, prefix of every symbol
   std::string generator;                 // "safegen 0.1.0"
   std::string input_hash;                // hash of the normalised model, hex
+  std::string model_text;                // the canonical text input_hash is the hash of
   std::string command;                   // the normalised command line
   std::vector<std::string> joint_names;  // chain order, URDF names
   const Program* program = nullptr;
@@ -26,6 +28,16 @@ std::string hex_literal(double v);
 
 /// V in decimal with round-trip precision, for comments.
 std::string decimal(double v);
+
+inline constexpr std::size_t kLiteralPieceBytes = 80;
+
+/// TEXT as the elements of a C++ array of string literals, one a line, each indented by INDENT and
+/// ending with a comma: a piece of at most kLiteralPieceBytes bytes of TEXT, cut after each
+/// newline and otherwise before a space where possible, escaped ('"', '\', '?' and bytes
+/// outside printable ASCII as octal). Joined in order, the pieces give TEXT back. One literal per
+/// piece keeps every literal far below the 65536 characters C++ compilers must accept (clang's
+/// -pedantic warns above that), whatever the length of TEXT.
+std::string string_literal_lines(const std::string& text, const std::string& indent);
 
 /// "q[2] l_hip_pitch": an input slot's meaning.
 std::string input_comment(const KernelSource& k, int input);

@@ -28,6 +28,7 @@ enum {
 
 extern "C" {
 const char* hoap3_legs_model_hash(void);
+const char* hoap3_legs_model_text(void);
 void hoap3_legs_values(const double* in, double* out);
 void hoap3_legs_jacobian(const double* in, double* out, double* jacobian);
 void hoap3_legs_interval(const safemotion::Interval* in, safemotion::Interval* out);

@@ -24,6 +24,7 @@ enum {
 
 extern "C" {
 const char* hoap3_sagittal_model_hash(void);
+const char* hoap3_sagittal_model_text(void);
 void hoap3_sagittal_values(const double* in, double* out);
 void hoap3_sagittal_jacobian(const double* in, double* out, double* jacobian);
 void hoap3_sagittal_interval(const safemotion::Interval* in, safemotion::Interval* out);

@@ -3,6 +3,7 @@
 //   safegen generate hoap3.urdf --root l_sole --tip r_sole --plane sagittal --name hoap3_sagittal -o DIR
 // Input hash (normalised chain model): 0c7ba9d3edc5763f279bf9f169bcfb2695b5087df5b0b39bd30098793c995416
 #include <cmath>
+#include <string>
 
 #include "hoap3_sagittal.h"
 
@@ -11,6 +12,73 @@ inline double square(double x) { return x * x; }
 }  // namespace
 
 extern "C" const char* hoap3_sagittal_model_hash(void) { return "0c7ba9d3edc5763f279bf9f169bcfb2695b5087df5b0b39bd30098793c995416"; }
+
+// The canonical model text the hash is computed from (codegen/model_hash.cpp): the
+// kernels are used for a model only when both are the model's own.
+extern "C" const char* hoap3_sagittal_model_text(void) {
+  static const char* const pieces[] = {
+      "safemotion-model/2\n",
+      "robot \"hoap3\"\n",
+      "root \"l_sole\"\n",
+      "tip \"r_sole\"\n",
+      "gravity 0x1.39eb851eb851fp+3\n",
+      "joint \"l_ankle_pitch\" revolute reversed 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0",
+      " 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0 0x0p+0 0x1.47ae147ae147bp-5 -0x0p+0 -0x1p+0",
+      " -0x0p+0 -0x1.108cf52b6bddap+0 0x1.108cf52b6bddap+0 0x1.4p+2 0x1.2p+2 bounded\n",
+      "joint \"l_knee\" revolute reversed 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0",
+      " 0x0p+0 0x0p+0 0x1p+0 -0x0p+0 -0x0p+0 0x1.ae147ae147ae1p-4 -0x0p+0 -0x1p+0",
+      " -0x0p+0 -0x1.1df46a2529d39p-6 0x1.226c3bcdbe7aep+1 0x1.4p+2 0x1.2p+2 bounded\n",
+      "joint \"l_hip_pitch\" revolute reversed 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0",
+      " 0x0p+0 0x0p+0 0x1p+0 -0x0p+0 -0x0p+0 0x1.ae147ae147ae1p-4 -0x0p+0 -0x1p+0",
+      " -0x0p+0 -0x1.6e6127ff9d97p+0 0x1.3d3b25c13a66bp+0 0x1.4p+2 0x1.8p+1 bounded\n",
+      "joint \"r_hip_pitch\" revolute forward 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0",
+      " 0x0p+0 0x0p+0 0x1p+0 0x0p+0 -0x1.3f7ced916872bp-4 0x0p+0 0x0p+0 0x1p+0 0x0p+0",
+      " -0x1.6e6127ff9d97p+0 0x1.3d3b25c13a66bp+0 0x1.4p+2 0x1.8p+1 bounded\n",
+      "joint \"r_knee\" revolute forward 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0",
+      " 0x0p+0 0x0p+0 0x1p+0 0x0p+0 0x0p+0 -0x1.ae147ae147ae1p-4 0x0p+0 0x1p+0 0x0p+0",
+      " -0x1.1df46a2529d39p-6 0x1.226c3bcdbe7aep+1 0x1.4p+2 0x1.2p+2 bounded\n",
+      "joint \"r_ankle_pitch\" revolute forward 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0",
+      " 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0 0x0p+0 -0x1.ae147ae147ae1p-4 0x0p+0 0x1p+0",
+      " 0x0p+0 -0x1.108cf52b6bddap+0 0x1.108cf52b6bddap+0 0x1.4p+2 0x1.2p+2 bounded\n",
+      "body 0x1.65604189374bcp-2 0x1.47ae147ae147bp-8 0x0p+0 0x1.bbfd4fd8807b9p-6",
+      " 0x1.ba2ebc7cc34fcp-13 0x0p+0 0x0p+0 0x0p+0 0x1.41c12c02a5395p-12 0x0p+0 0x0p+0",
+      " 0x0p+0 0x1.28bf3bea91d9cp-12\n",
+      "body 0x1.4fdf3b645a1cbp-2 0x1.47ae147ae147cp-8 0x0p+0 0x1.bc01a36e2eb1dp-5",
+      " 0x1.5c209246bf00ep-12 0x0p+0 0x1.8p-65 0x0p+0 0x1.1f4f50a02b83ep-12 0x0p+0",
+      " 0x1.8p-65 0x0p+0 0x1.ba7fc32ebe597p-13\n",
+      "body 0x1.09ba5e353f7cfp-1 0x1.89374bc6a7efap-8 0x0p+0 0x1.1f8a0902de00cp-5",
+      " 0x1.76577531db446p-11 0x0p+0 0x0p+0 0x0p+0 0x1.5ebfa8f7db6e6p-11 0x0p+0 0x0p+0",
+      " 0x0p+0 0x1.5d2d01c0ca601p-12\n",
+      "body 0x1.9a43fe5c91d15p+2 -0x1.946573a7e901dp-7 -0x1.3bbd131bb80b7p-5",
+      " 0x1.e39351fe2ade5p-4 0x1.502b55c295ccp-4 0x1.a9102091774p-18",
+      " 0x1.7bbe4daa14e8p-10 0x1.a9102091774p-18 0x1.0db96b0e47b6p-4",
+      " -0x1.0425438a4b4p-14 0x1.7bbe4daa14e8p-10 -0x1.0425438a4b4p-14",
+      " 0x1.414d3ea5be446p-5\n",
+      "body 0x1.09ba5e353f7cfp-1 0x1.89374bc6a7efap-8 0x0p+0 -0x1.1e4f765fd8adbp-4",
+      " 0x1.76577531db444p-11 0x0p+0 0x0p+0 0x0p+0 0x1.5ebfa8f7db6e4p-11 0x0p+0 0x0p+0",
+      " 0x0p+0 0x1.5d2d01c0ca601p-12\n",
+      "body 0x1.4fdf3b645a1cbp-2 0x1.47ae147ae147cp-8 0x0p+0 -0x1.a027525460aa7p-5",
+      " 0x1.5c209246bf012p-12 0x0p+0 -0x1p-66 0x0p+0 0x1.1f4f50a02b84p-12 0x0p+0",
+      " -0x1p-66 0x0p+0 0x1.ba7fc32ebe597p-13\n",
+      "body 0x1.65604189374bcp-2 0x1.47ae147ae147bp-8 0x0p+0 -0x1.a6bdb23a8427bp-7",
+      " 0x1.ba2ebc7cc34fdp-13 0x0p+0 0x1p-68 0x0p+0 0x1.41c12c02a5393p-12 0x0p+0",
+      " 0x1p-68 0x0p+0 0x1.28bf3bea91d9bp-12\n",
+      "tip 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0",
+      " 0x0p+0 -0x1.47ae147ae147bp-5\n",
+      "locked \"l_ankle_roll\" 0x0p+0\n",
+      "locked \"l_hip_roll\" 0x0p+0\n",
+      "locked \"l_hip_yaw\" 0x0p+0\n",
+      "locked \"r_hip_yaw\" 0x0p+0\n",
+      "locked \"r_hip_roll\" 0x0p+0\n",
+      "locked \"r_ankle_roll\" 0x0p+0\n",
+  };
+  static const std::string text = [] {
+    std::string s;
+    for (const char* piece : pieces) s += piece;
+    return s;
+  }();
+  return text.c_str();
+}
 
 extern "C" void hoap3_sagittal_values(const double* in, double* out) {
   using std::cos;

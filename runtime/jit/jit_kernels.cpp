@@ -87,6 +87,9 @@ std::string check_symbols(const KernelSources& s, Part part, LoadedCode& code) {
     auto hash = reinterpret_cast<const char* (*)()>(code.symbol(s.name + "_model_hash"));
     if (std::strcmp(hash(), s.model_hash.c_str()) != 0)
       return std::string("it was built for model ") + hash();
+    // The hash alone could be forged: the code must carry this model's own canonical text.
+    auto text = reinterpret_cast<const char* (*)()>(code.symbol(s.name + "_model_text"));
+    if (text() != s.model_text) return "it was built for a model with another canonical text";
   }
   return "";
 }
@@ -227,6 +230,7 @@ JitKernels::JitKernels(const Model& model, const std::string& source, const JitO
   KernelSet& k = kernels_;
   k.name = sources_.name;
   k.model_hash = sources_.model_hash;
+  k.model_text = sources_.model_text;
   k.joints = sources_.joints;
   k.values = reinterpret_cast<ValuesFn>(code_->symbol(sources_.name + "_values"));
   k.jacobian = reinterpret_cast<JacobianFn>(code_->symbol(sources_.name + "_jacobian"));
@@ -269,9 +273,10 @@ const KernelSet* provide_kernels(const Model& model, const std::string& source) 
   // destructors; the pointer keeps it reachable, so leak checkers do not report it.
   static auto* built = new std::vector<std::unique_ptr<JitKernels>>;
   std::lock_guard<std::mutex> lock(mutex);
-  const std::string hash = codegen::model_hash(model);
+  const std::string text = codegen::canonical_model_text(model);
+  const std::string hash = codegen::hash_text(text);
   for (const auto& k : *built)
-    if (k->kernels().model_hash == hash) return &k->kernels();
+    if (k->kernels().model_hash == hash && k->kernels().model_text == text) return &k->kernels();
   const auto start = std::chrono::steady_clock::now();
   auto k = std::make_unique<JitKernels>(model, source, options_from_environment());
   if (timing_requested()) {

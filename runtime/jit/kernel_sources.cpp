@@ -49,7 +49,8 @@ std::string find_include_dir(const std::string& source) {
 
 KernelSources kernel_sources(const Model& model, const std::string& source) {
   KernelSources s;
-  s.model_hash = codegen::model_hash(model);
+  s.model_text = codegen::canonical_model_text(model);
+  s.model_hash = codegen::hash_text(s.model_text);
   s.name = "jit_" + s.model_hash;
   const codegen::Compiled compiled = codegen::compile(model);
   s.joints = model.nq();
@@ -71,7 +72,8 @@ std::vector<std::string> part_files(const KernelSources& s, Part part) {
 std::vector<std::string> part_symbols(const KernelSources& s, Part part) {
   if (part == Part::taylor)
     return {s.name + "_taylor1", s.name + "_taylor2", s.name + "_taylor3", s.name + "_taylor4"};
-  return {s.name + "_model_hash", s.name + "_values", s.name + "_jacobian", s.name + "_interval"};
+  return {s.name + "_model_hash", s.name + "_model_text", s.name + "_values", s.name + "_jacobian",
+          s.name + "_interval"};
 }
 
 std::vector<std::string> compile_flags(const std::string& include_dir) {

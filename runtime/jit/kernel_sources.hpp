@@ -19,6 +19,7 @@ enum class Part { values_jacobian_interval, taylor };
 struct KernelSources {
   std::string name;        // symbol prefix: "jit_" + model hash
   std::string model_hash;  // codegen::model_hash of the model
+  std::string model_text;  // codegen::canonical_model_text of the model
   int joints = 0, outputs = 0;
   std::vector<codegen::GeneratedFile> files;  // NAME.h and the NAME_*.cpp kernels
   std::string include_dir;                    // holds runtime/interval.hpp

@@ -1,7 +1,7 @@
 // JitKernels directly (runtime/jit/, docs/JIT.md), for the two-link pendulum, which no shipped
 // kernel set covers: a compile into an empty cache, a cache hit with the same bits, and an
 // entry whose checksum is right but whose object the backend rejects (a compile or load error),
-// reported and rebuilt.
+// reported and rebuilt, as is one whose code carries another model's canonical text.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen/model_hash.hpp"
 #include "frontend/chain_builder.hpp"
 #include "frontend/urdf_loader.hpp"
 #include "runtime/jit/jit_kernels.hpp"
@@ -111,6 +112,51 @@ TEST_F(JitKernelsTest, AnEntryTheBackendRejectsIsRebuilt) {
   JitKernels again(model, "pendulum2", options_);
   EXPECT_TRUE(again.report().from_cache);
   EXPECT_FALSE(again.report().recovered);
+}
+
+// An entry under the right key whose code is this model's in all but the canonical text it
+// carries (what another model's kernels under a colliding hash would look like): the hash check
+// passes, the text check must not.
+TEST_F(JitKernelsTest, AnEntryCarryingAnotherModelTextIsRebuilt) {
+  const Model model = pendulum();
+  std::string path, backend_name;
+  std::vector<double> fresh;
+  {
+    JitKernels first(model, "pendulum2", options_);
+    path = first.report().cache_file;
+    backend_name = first.report().backend;
+    fresh = values(first.kernels());
+  }
+  KernelSources forged = kernel_sources(model, "pendulum2");
+  bool edited = false;
+  for (codegen::GeneratedFile& f : forged.files) {
+    if (f.name != forged.name + "_values.cpp") continue;
+    const std::string first_piece = "\"safemotion-model/2\\n\",\n";
+    const size_t at = f.text.find(first_piece);
+    ASSERT_NE(at, std::string::npos) << f.text.substr(0, 2000);
+    f.text.insert(at + first_piece.size(), "      \"robot \\\"another\\\"\\n\",\n");
+    edited = true;
+  }
+  ASSERT_TRUE(edited);
+  std::unique_ptr<CompilerBackend> backend =
+      backend_name == "clang" ? make_clang_backend() : make_system_backend();
+  ASSERT_TRUE(backend);
+  std::vector<std::string> blobs;
+  {
+    WorkDir work;
+    codegen::write_files(work.path(), forged.files);
+    blobs = backend->compile(part_files(forged, Part::values_jacobian_interval),
+                             compile_flags(forged.include_dir), work.path());
+  }
+  ASSERT_EQ(write_cache_entry(path, entry_key(path), blobs), "");
+
+  const JitCounters before = jit_counters();
+  JitKernels rebuilt(model, "pendulum2", options_);
+  EXPECT_TRUE(rebuilt.report().recovered);
+  EXPECT_FALSE(rebuilt.report().from_cache);
+  EXPECT_EQ(rebuilt.kernels().model_text, codegen::canonical_model_text(model));
+  EXPECT_TRUE(same_bits(values(rebuilt.kernels()), fresh));
+  EXPECT_EQ(jit_counters().recoveries - before.recoveries, 1);
 }
 
 TEST(KernelCache, RejectsDamagedEntries) {

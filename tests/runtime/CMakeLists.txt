@@ -1,5 +1,6 @@
-# Trajectory layer: B-splines, exact input ranges and Taylor series, the cyclic map and the
-# trajectory file. The oracle for sampled values is MPFR (Debian: libmpfr-dev, with GMP).
+# Trajectory layer: B-splines, exact input ranges and Taylor series, the cyclic map, the
+# trajectory file, and matching the shipped kernels to a model. The oracle for sampled values is
+# MPFR (Debian: libmpfr-dev, with GMP).
 find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
@@ -10,9 +11,10 @@ add_executable(test_runtime
   test_trajectory.cpp
   test_trajectory_file.cpp
   test_problem_file.cpp
+  test_model_kernels.cpp
 )
 target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR} ${MPFR_INCLUDE_DIR})
-target_link_libraries(test_runtime PRIVATE safemotion_runtime ${MPFR_LIBRARY} ${GMP_LIBRARY}
+target_link_libraries(test_runtime PRIVATE safemotion_shipped ${MPFR_LIBRARY} ${GMP_LIBRARY}
                       GTest::gtest_main)
 target_compile_definitions(test_runtime PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_runtime TEST_PREFIX "runtime." DISCOVERY_MODE PRE_TEST
