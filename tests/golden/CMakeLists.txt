@@ -38,3 +38,38 @@ add_executable(test_sha256 test_sha256.cpp)
 target_link_libraries(test_sha256 PRIVATE safemotion_codegen GTest::gtest_main)
 gtest_discover_tests(test_sha256 TEST_PREFIX "hash." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS determinism)
+
+# NAME_model_text() for a model whose canonical text needs every escape and is longer than the
+# 65536 characters a C++ string literal may portably hold: pendulum2 under a robot name with
+# quotes, a backslash, a trigraph, a tab, a newline, UTF-8 and 72000 more characters. The kernels
+# compile with the usual -Wall -Wextra -Werror -pedantic; clang, which warns about overlong
+# literals under -pedantic, checks the values kernel too when it is installed.
+file(READ ${PROJECT_SOURCE_DIR}/models/test/pendulum2.urdf pendulum2_urdf)
+string(REPEAT "0123456789abcdef" 4500 long_tail)
+string(REPLACE "<robot name=\"pendulum2\">"
+       "<robot name=\"odd &quot;name&quot; \\ ??= tab&#9;newline&#10;é ${long_tail}\">"
+       odd_name_urdf "${pendulum2_urdf}")
+if(odd_name_urdf STREQUAL pendulum2_urdf)
+  message(FATAL_ERROR "tests/golden: the robot element of pendulum2.urdf was not found")
+endif()
+set(odd_name_urdf_file ${CMAKE_CURRENT_BINARY_DIR}/odd_name.urdf)
+file(WRITE ${odd_name_urdf_file} "${odd_name_urdf}")
+set(odd_name_dir ${CMAKE_CURRENT_BINARY_DIR}/kernels/odd_name)
+safemotion_generate_kernels(odd_name URDF ${odd_name_urdf_file} ROOT base TIP tip
+  OUTPUT_DIR ${odd_name_dir})
+
+add_executable(test_model_text test_model_text.cpp)
+target_link_libraries(test_model_text PRIVATE odd_name_kernels pendulum2_kernels
+                                               safemotion_codegen GTest::gtest_main)
+target_compile_definitions(test_model_text PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   ODD_NAME_URDF="${odd_name_urdf_file}")
+gtest_discover_tests(test_model_text TEST_PREFIX "golden." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS golden)
+
+find_program(CLANGXX_EXECUTABLE NAMES clang++ clang++-14)
+if(CLANGXX_EXECUTABLE)
+  add_test(NAME golden.model_text_pedantic_clang
+           COMMAND ${CLANGXX_EXECUTABLE} -std=c++17 -fsyntax-only -Wall -Wextra -Werror -pedantic
+                   -I${PROJECT_SOURCE_DIR} -I${odd_name_dir} ${odd_name_dir}/odd_name_values.cpp)
+  set_tests_properties(golden.model_text_pedantic_clang PROPERTIES LABELS golden)
+endif()
