@@ -69,8 +69,12 @@ struct Problem {
   std::map<std::string, LimitOverride> limits;   // by joint name; "*" applies to every joint
   std::optional<std::pair<double, double>> zmp_x, zmp_y;  // [min, max], root frame, metres
   bool zmp_ratio_free = true;                             // the ratio-free ZMP form
-  std::optional<ForceBound> normal_min;  // contact.normal_min: f_z >= it (kDefaultNormalMin)
-  std::optional<double> clearance;       // minimum tip height
+  std::optional<ForceBound> normal_min;         // contact.normal_min: f_z >= it (kDefaultNormalMin)
+  std::optional<double> friction;               // contact.friction: Coulomb mu at the stance sole
+  std::vector<std::pair<double, double>> sole;  // contact.sole: root frame, metres
+  std::vector<std::pair<double, double>> swing_sole;  // swing.sole: tip frame, metres
+  double swing_clearance = 0.0;                       // swing.clearance: every corner z >= it
+  std::optional<double> clearance;                    // minimum tip height
   CostKind cost = CostKind::Time;
   Discretisation discretisation;
   SolverSettings solver;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "frontend/errors.hpp"
+#include "runtime/constraints.hpp"
 
 namespace safemotion {
 namespace {
@@ -472,8 +473,32 @@ void parse_zmp(const Reader& r, const Value& v, Problem& p) {
   }
 }
 
+// A convex polygon of at least three corners [[x, y], ...] with an area, metres.
+std::vector<std::pair<double, double>> parse_polygon(const Reader& r, const Value& v) {
+  const std::string expected =
+      "a convex polygon [[x, y], [x, y], [x, y], ...] of at least 3 corners (metres)";
+  if (!v.node.IsSequence() || v.node.size() < 3) r.fail(v, expected);
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < v.node.size(); ++i) {
+    const Value corner{v.node[i], v.node[i].Mark(), v.path + "[" + std::to_string(i) + "]"};
+    out.push_back(r.range(corner, "a corner [x, y] (metres)", [](double, double) { return true; }));
+  }
+  if (!is_convex_polygon(out))
+    r.fail(v, expected, clip(render(v.node)) + " (not convex, or without an area)");
+  return out;
+}
+
+void parse_swing(const Reader& r, const Value& v, Problem& p) {
+  const Block b(r, v, {"sole", "clearance"});
+  p.swing_sole = parse_polygon(r, b.require("sole", "the swing sole's corners in the tip frame"));
+  if (const Value* x = b.find("clearance")) p.swing_clearance = r.number(*x, "a height (metres)");
+}
+
 void parse_contact(const Reader& r, const Value& v, Problem& p) {
-  const Block b(r, v, {"normal_min"});
+  const Block b(r, v, {"friction", "normal_min", "sole"});
+  if (const Value* x = b.find("friction"))
+    p.friction = r.number_where(*x, "a friction coefficient > 0", [](double m) { return m > 0.0; });
+  if (const Value* x = b.find("sole")) p.sole = parse_polygon(r, *x);
   if (const Value* x = b.find("normal_min")) {
     const std::string expected =
         "a force > 0 in newtons, or a percentage of the robot's weight in (0%, 100%]";
@@ -530,7 +555,7 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   const Reader r(source);
   const Block top(r, Value{doc, doc.Mark(), kDocument},
                   {"model", "trajectory", "boundary", "duration", "limits", "zmp", "contact",
-                   "clearance", "cost", "discretisation", "solver", "seed"},
+                   "swing", "clearance", "cost", "discretisation", "solver", "seed"},
                   "a mapping (the problem's keys)");
   Problem p;
   p.source = source;
@@ -548,6 +573,7 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   if (const Value* v = top.find("limits")) parse_limits(r, *v, p);
   if (const Value* v = top.find("zmp")) parse_zmp(r, *v, p);
   if (const Value* v = top.find("contact")) parse_contact(r, *v, p);
+  if (const Value* v = top.find("swing")) parse_swing(r, *v, p);
   if (const Value* v = top.find("clearance")) p.clearance = r.number(*v, "a number (metres)");
   if (const Value* v = top.find("cost")) {
     p.cost = r.choice(*v, {"time", "energy"}) == 0 ? CostKind::Time : CostKind::Energy;

@@ -3,6 +3,8 @@
 //   model:          { urdf: PATH (relative to this file), root: LINK, tip: LINK,
 //                     plane: sagittal | none, locks: { JOINT: RAD, ... } }      (required)
 //   trajectory:     { degree: P >= 1, control_points: N >= P + 1, cyclic: mirror | none }
+//                                               (P >= 2 with torque, ZMP or contact rows: q''
+//                                               of a degree-1 spline is impulsive at its knots)
 //   boundary:       { start: POSE, end: POSE }  POSE = any of x, y, z (m), roll, pitch, yaw (rad),
 //                                               the tip pose in the root frame
 //   duration:       [MIN, MAX]                  bounds on T, 0 < MIN < MAX, seconds
@@ -10,6 +12,15 @@
 //                                               overrides of the URDF's; lower < upper, the
 //                                               others > 0; a joint's entry wins over "all"
 //   zmp:            { x: [MIN, MAX], y: [MIN, MAX], form: ratio | ratio_free }  at least x or y
+//   contact:        { friction: MU > 0, normal_min: NEWTONS | PERCENT%, sole: POLYGON }
+//                                               the stance sole (the root frame): the ground's
+//                                               normal force stays >= normal_min (> 0; default
+//                                               5% of the robot's weight) whenever a zmp bound,
+//                                               a sole or friction is given; |f_t| <= mu f_z; the
+//                                               ZMP inside the sole (planar chains: its x extent)
+//   swing:          { sole: POLYGON, clearance: METRES }  every corner of the swing sole (the
+//                                               tip frame) stays >= clearance high (default 0)
+//   POLYGON         [[x, y], [x, y], [x, y], ...]  convex, at least 3 corners, metres
 //   clearance:      NUMBER                      minimum tip height, metres
 //   cost:           time | energy
 //   discretisation: { method: classical | safe, grid: >= 2, intervals: >= 1, splits: >= 1,

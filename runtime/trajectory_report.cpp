@@ -1,5 +1,7 @@
 #include "runtime/trajectory_report.hpp"
 
+#include <cmath>
+
 #include "frontend/errors.hpp"
 
 namespace safemotion {
@@ -7,11 +9,14 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+/// [a, b] of two finite numbers; ORDERED: a < b (a [min, max] range, not a point).
 std::pair<double, double> read_range(const Json& v, const std::string& source,
-                                     const std::string& key) {
+                                     const std::string& key, bool ordered = true) {
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
-      !(v[0].get<double>() < v[1].get<double>()))
-    throw UserError(describe(source, key, "[min, max] with min < max", v.dump()));
+      !std::isfinite(v[0].get<double>()) || !std::isfinite(v[1].get<double>()) ||
+      (ordered && !(v[0].get<double>() < v[1].get<double>())))
+    throw UserError(
+        describe(source, key, ordered ? "[min, max] with min < max" : "[x, y]", v.dump()));
   return {v[0].get<double>(), v[1].get<double>()};
 }
 
@@ -54,6 +59,16 @@ Json interval_json(Interval x) { return Json::array({x.lo, x.hi}); }
 
 }  // namespace
 
+Polygon read_polygon(const Json& v, const std::string& source, const std::string& key) {
+  Polygon out;
+  if (v.is_array())
+    for (const Json& c : v) out.push_back(read_range(c, source, key + "[]", false));
+  if (!is_convex_polygon(out))
+    throw UserError(
+        describe(source, key, "a convex polygon [[x, y], ...] of at least 3 corners", v.dump()));
+  return out;
+}
+
 ConstraintOptions constraint_options(const Json& doc, const std::string& source) {
   ConstraintOptions o;
   if (!doc.contains("problem")) return o;
@@ -73,11 +88,28 @@ ConstraintOptions constraint_options(const Json& doc, const std::string& source)
   }
   if (p.contains("contact")) {
     const Json& c = p["contact"];
-    if (!c.is_object() || !c.contains("normal_min") || !c["normal_min"].is_number() ||
-        !(c["normal_min"].get<double>() > 0.0))
-      throw UserError(describe(source, "problem.contact",
-                               "{\"normal_min\": a force > 0 in newtons}", c.dump()));
+    const auto positive = [](const Json& v) { return v.is_number() && v.get<double>() > 0.0; };
+    if (!c.is_object() || !c.contains("normal_min") || !positive(c["normal_min"]))
+      throw UserError(
+          describe(source, "problem.contact.normal_min", "a force > 0 in newtons",
+                   c.is_object() && c.contains("normal_min") ? c["normal_min"].dump() : "nothing"));
     o.min_normal_force = c["normal_min"].get<double>();
+    if (c.contains("friction")) {
+      if (!positive(c["friction"]))
+        throw UserError(describe(source, "problem.contact.friction", "a coefficient > 0",
+                                 c["friction"].dump()));
+      o.friction = c["friction"].get<double>();
+    }
+    if (c.contains("sole")) o.sole = read_polygon(c["sole"], source, "problem.contact.sole");
+  }
+  if (p.contains("swing")) {
+    const Json& w = p["swing"];
+    if (!w.is_object() || !w.contains("sole") || !w.contains("clearance") ||
+        !w["clearance"].is_number())
+      throw UserError(
+          describe(source, "problem.swing", "{\"sole\": [...], \"clearance\": METRES}", w.dump()));
+    o.swing_sole = read_polygon(w["sole"], source, "problem.swing.sole");
+    o.swing_clearance = w["clearance"].get<double>();
   }
   if (p.contains("clearance")) {
     if (!p["clearance"].is_number())

@@ -115,36 +115,52 @@ Integrity check_integrity(const TrajectoryDocument& doc, const ModelWithKernels&
 
 Json coverage_json(const std::vector<Constraint>& checked, const Model& model,
                    const KernelSet& kernels) {
-  std::map<std::string, int> rows;
-  for (const Constraint& c : checked) ++rows[c.kind];
-  const auto has = [&](const std::string& prefix) {
+  const auto rows = [&](const std::string& prefix) {
+    int n = 0;
+    for (const Constraint& c : checked) n += c.name.rfind(prefix, 0) == 0;
+    return n;
+  };
+  const auto limit_of = [&](const std::string& name) {
     for (const Constraint& c : checked)
-      if (c.name.rfind(prefix, 0) == 0) return true;
-    return false;
+      if (c.name == name) return c.limit;
+    return 0.0;
   };
   Json yes = Json::array(), no = Json::array();
-  std::string continuous;
-  for (const ChainJoint& j : model.joints)
-    if (!j.limits.has_position) continuous += (continuous.empty() ? "" : ", ") + j.name;
-  const auto family = [&](const std::string& kind, const std::string& words, bool present,
+  const auto family = [&](const std::string& prefix, const std::string& words,
                           const std::string& why_not) {
-    if (present)
-      yes.push_back(words + " (" + std::to_string(rows[kind]) + " rows)");
+    const int n = rows(prefix);
+    if (n > 0)
+      yes.push_back(words + " (" + std::to_string(n) + (n == 1 ? " row)" : " rows)"));
     else
       no.push_back(words + " not checked: " + why_not);
   };
-  family("position", "joint position limits", rows["position"] > 0, "no joint has a range");
-  if (!continuous.empty() && rows["position"] > 0)
+  family("q_", "joint position limits", "no joint has a range");
+  std::string continuous;
+  for (const ChainJoint& j : model.joints)
+    if (!j.limits.has_position) continuous += (continuous.empty() ? "" : ", ") + j.name;
+  if (!continuous.empty())
     no.push_back("joint position limits of " + continuous + " not checked: continuous joints");
-  family("velocity", "joint velocity limits", rows["velocity"] > 0, "none stated");
-  family("torque", "joint torque limits", rows["torque"] > 0, "none stated");
-  family("zmp", "balance: the ZMP along x", has("zmp_x"), "the file has no zmp.x bound");
-  if (kernels.layout.zmp_count > 1)
-    family("zmp", "balance: the ZMP along y", has("zmp_y"), "the file has no zmp.y bound");
-  family("contact", "contact: normal force minimum", rows["contact"] > 0,
-         "the file has no zmp block (balance not checked)");
-  no.push_back("contact: friction not checked: no friction rows yet");
-  family("clearance", "swing-tip clearance", rows["clearance"] > 0, "the file has no clearance");
+  family("qd_", "joint velocity limits", "none stated");
+  family("torque_", "joint torque limits", "none stated");
+  const bool planar = kernels.layout.zmp_count < 2;
+  if (rows("zmp_") == 0) {
+    no.push_back("balance not checked: the file has no zmp bound and no contact.sole");
+  } else {
+    family("zmp_x", "balance: the ZMP along x", "the file bounds it along y only");
+    if (!planar)
+      family(rows("zmp_sole") > 0 ? "zmp_sole" : "zmp_y",
+             rows("zmp_sole") > 0 ? "balance: the ZMP inside the sole polygon"
+                                  : "balance: the ZMP along y",
+             "the file has no zmp.y bound and no contact.sole");
+  }
+  if (rows("normal_force_min") > 0)
+    yes.push_back("contact: normal force >= " + Json(-limit_of("normal_force_min")).dump() +
+                  " N (1 row)");
+  else
+    no.push_back("contact not checked: the file has no zmp bound, sole or friction");
+  family("friction_", "contact: Coulomb friction", "the file gives no contact.friction");
+  family("swing_clearance", "swing sole corners above the ground", "the file gives no swing.sole");
+  if (rows("clearance") > 0) yes.push_back("swing tip origin clearance (1 row)");
   return {{"checked", yes}, {"not_checked", no}};
 }
 

@@ -58,6 +58,12 @@ void apply(ChainJoint& joint, const LimitOverride& o, const std::string& source,
 
 Json range_json(const std::pair<double, double>& r) { return Json::array({r.first, r.second}); }
 
+Json polygon_json(const Polygon& corners) {
+  Json j = Json::array();
+  for (const auto& c : corners) j.push_back(range_json(c));
+  return j;
+}
+
 Json target_json(const PoseTarget& t) {
   Json j = Json::object();
   if (t.x) j["x"] = *t.x;
@@ -109,7 +115,12 @@ void check_problem_against_model(const Problem& problem, const KernelSet& kernel
 
 double normal_force_minimum(const std::optional<ForceBound>& bound, const Model& model) {
   const ForceBound b = bound.value_or(kDefaultNormalMin);
-  return b.fraction_of_weight ? b.value * model.total_mass() * model.gravity : b.value;
+  if (!b.fraction_of_weight) return b.value;
+  if (!(model.total_mass() > 0.0))
+    throw UserError(describe(model.urdf_path, "(model)",
+                             "a chain with mass > 0 for its contact constraints",
+                             "total mass " + number(model.total_mass()) + " kg"));
+  return b.value * model.total_mass() * model.gravity;
 }
 
 ConstraintOptions problem_constraint_options(const Problem& problem, const Model& model) {
@@ -117,8 +128,12 @@ ConstraintOptions problem_constraint_options(const Problem& problem, const Model
   o.zmp_x = problem.zmp_x;
   o.zmp_y = problem.zmp_y;
   o.zmp_ratio_free = problem.zmp_ratio_free;
-  o.min_normal_force = normal_force_minimum(problem.normal_min, model);
+  o.sole = problem.sole;
+  o.friction = problem.friction;
   o.clearance = problem.clearance;
+  o.swing_sole = problem.swing_sole;
+  o.swing_clearance = problem.swing_clearance;
+  if (has_contact_rows(o)) o.min_normal_force = normal_force_minimum(problem.normal_min, model);
   return o;
 }
 
@@ -213,15 +228,20 @@ NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Co
 Json problem_json(const Problem& p, const Model& model) {
   Json j = Json::object();
   if (!p.source.empty()) j["source"] = p.source;
-  if (p.zmp_x || p.zmp_y) {
+  const ConstraintOptions o = problem_constraint_options(p, model);
+  if (has_contact_rows(o)) {
     Json z = Json::object();
     if (p.zmp_x) z["x"] = range_json(*p.zmp_x);
     if (p.zmp_y) z["y"] = range_json(*p.zmp_y);
     z["form"] = p.zmp_ratio_free ? "ratio_free" : "ratio";
     j["zmp"] = z;
+    Json c = {{"normal_min", o.min_normal_force}};
+    if (p.friction) c["friction"] = *p.friction;
+    if (!p.sole.empty()) c["sole"] = polygon_json(p.sole);
+    j["contact"] = c;
   }
-  if (p.zmp_x || p.zmp_y)
-    j["contact"] = {{"normal_min", normal_force_minimum(p.normal_min, model)}};
+  if (!p.swing_sole.empty())
+    j["swing"] = {{"sole", polygon_json(p.swing_sole)}, {"clearance", p.swing_clearance}};
   if (p.clearance) j["clearance"] = *p.clearance;
   Json limits = Json::object();
   for (const auto& [name, o] : p.limits) {
@@ -272,8 +292,8 @@ DocumentConstraints document_constraints(const TrajectoryDocument& doc, const Mo
     throw UserError(describe(source, "problem.zmp.y",
                              "no y range for a planar chain (its ZMP has x only)", "a y range",
                              "a planar chain's balance across y cannot be checked"));
-  const double floor = normal_force_minimum(std::nullopt, mk.model);
-  const bool balance = stated_options.zmp_x || stated_options.zmp_y;
+  const bool balance = has_contact_rows(stated_options);
+  const double floor = balance ? normal_force_minimum(std::nullopt, mk.model) : 0.0;
   if (balance && stated_options.min_normal_force == 0.0) stated_options.min_normal_force = floor;
 
   DocumentConstraints out;

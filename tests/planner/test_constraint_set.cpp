@@ -3,6 +3,8 @@
 // a massless model, a degree-1 spline or a joint without a stated limit never certifies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "frontend/errors.hpp"
@@ -132,6 +134,127 @@ TEST(ConstraintSet, AJointWithoutAVelocityOrEffortLimitIsRefused) {
               }),
               "");
   }
+}
+
+/// Signals (zeros) with the base wrench (f_x, f_y, f_z, n_x, n_y) and tip pose set: what the
+/// contact and clearance rows read.
+std::vector<double> signals(const ModelWithKernels& mk, const std::vector<double>& wrench,
+                            double tip_z, const double (&rotation)[9]) {
+  const int n = mk.model.nq();
+  const OutputLayout& l = mk.kernels->layout;
+  std::vector<double> v(static_cast<size_t>(3 * n + l.count), 0.0);
+  for (size_t i = 0; i < wrench.size(); ++i)
+    v[signal_output(n, l.base_wrench + int(i))] = wrench[i];
+  v[signal_output(n, l.tip_position + 2)] = tip_z;
+  for (int i = 0; i < 9; ++i) v[signal_output(n, l.tip_rotation + i)] = rotation[i];
+  return v;
+}
+
+bool all_hold(const std::vector<Constraint>& cs, const std::string& prefix,
+              const std::vector<double>& v) {
+  for (const Constraint& c : cs)
+    if (c.name.rfind(prefix, 0) == 0 && !(evaluate_affine(c.g, v) <= c.limit)) return false;
+  return true;
+}
+
+constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+TEST(ConstraintSet, TheSolePolygonRowsHoldExactlyForAZmpInsideTheSole) {
+  Problem p = step_problem(MethodKind::Safe, CostKind::Time);
+  p.model.plane = "none";
+  const ModelWithKernels mk = step_model(p);
+  ASSERT_EQ(mk.kernels->layout.zmp_count, 2);
+  ConstraintOptions o;
+  o.min_normal_force = 1.0;
+  // A pentagon, clockwise: the rows must not depend on the corners' order.
+  o.sole = {{-0.04, 0.04}, {0.06, 0.03}, {0.07, -0.02}, {0.0, -0.03}, {-0.05, -0.01}};
+  const std::vector<Constraint> cs = build_constraints(mk.model, *mk.kernels, o);
+  ASSERT_EQ(5, std::count_if(cs.begin(), cs.end(),
+                             [](const Constraint& c) { return c.name.rfind("zmp_sole", 0) == 0; }));
+  // An independent point-in-polygon test (same side of every edge as the centroid).
+  const auto inside = [&](double x, double y) {
+    double cx = 0, cy = 0;
+    for (const auto& [a, b] : o.sole) cx += a / 5, cy += b / 5;
+    for (size_t i = 0; i < 5; ++i) {
+      const auto [x0, y0] = o.sole[i];
+      const auto [x1, y1] = o.sole[(i + 1) % 5];
+      const auto side = [&](double px, double py) {
+        return (x1 - x0) * (py - y0) - (y1 - y0) * (px - x0);
+      };
+      if (side(x, y) * side(cx, cy) < 0) return false;
+    }
+    return true;
+  };
+  int checked = 0;
+  for (int i = 0; i <= 60; ++i)
+    for (int j = 0; j <= 40; ++j) {
+      const double x = -0.06 + 0.14 * i / 60, y = -0.045 + 0.1 * j / 40, fz = 40.0;
+      // zmp = (-n_y, n_x) / f_z
+      const std::vector<double> v = signals(mk, {0, 0, fz, y * fz, -x * fz}, 0.0, kIdentity);
+      const double margin = 1e-9;  // away from the edges, where rounding decides
+      bool near_edge = false;
+      for (const double dx : {-margin, margin})
+        for (const double dy : {-margin, margin})
+          near_edge = near_edge || inside(x + dx, y + dy) != inside(x, y);
+      if (near_edge) continue;
+      EXPECT_EQ(all_hold(cs, "zmp_sole", v), inside(x, y)) << x << ", " << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 2000);
+}
+
+TEST(ConstraintSet, FrictionRowsAreTheConeOnAPlaneAndAnInnerPyramidIn3D) {
+  Problem p = step_problem(MethodKind::Safe, CostKind::Time);
+  const ModelWithKernels planar = step_model(p);
+  p.model.plane = "none";
+  const ModelWithKernels spatial = step_model(p);
+  ConstraintOptions o;
+  o.min_normal_force = 1.0;
+  o.friction = 0.5;
+  const std::vector<Constraint> a = build_constraints(planar.model, *planar.kernels, o);
+  EXPECT_TRUE(all_hold(a, "friction", signals(planar, {20.0, 0, 40.0}, 0, kIdentity)));
+  EXPECT_FALSE(all_hold(a, "friction", signals(planar, {20.001, 0, 40.0}, 0, kIdentity)));
+  EXPECT_FALSE(all_hold(a, "friction", signals(planar, {-20.001, 0, 40.0}, 0, kIdentity)));
+  const std::vector<Constraint> b = build_constraints(spatial.model, *spatial.kernels, o);
+  // Every force the pyramid accepts is inside the cone |f_t| <= mu f_z; the pyramid's corner
+  // direction just touches it.
+  for (int k = 0; k < 360; ++k) {
+    const double t = k * M_PI / 180, fz = 40.0;
+    for (const double r : {0.35, 0.5}) {
+      const double fx = r * fz * std::cos(t), fy = r * fz * std::sin(t);
+      if (all_hold(b, "friction", signals(spatial, {fx, fy, fz}, 0, kIdentity))) {
+        EXPECT_LE(std::hypot(fx, fy), 0.5 * fz);
+      }
+    }
+  }
+  const double side = std::nextafter(0.5 / std::sqrt(2.0), 0.0) * 40.0;
+  EXPECT_TRUE(all_hold(b, "friction", signals(spatial, {side, side, 40.0}, 0, kIdentity)));
+  EXPECT_FALSE(all_hold(b, "friction", signals(spatial, {0.36 * 40, 0, 40.0}, 0, kIdentity)));
+}
+
+TEST(ConstraintSet, SwingSoleRowsAreTheCornersHeights) {
+  const Problem p = step_problem(MethodKind::Safe, CostKind::Time);
+  const ModelWithKernels mk = step_model(p);
+  ConstraintOptions o;
+  o.swing_sole = {{-0.04, -0.0415}, {0.068, -0.0415}, {0.068, 0.0315}, {-0.04, 0.0315}};
+  o.swing_clearance = 0.002;
+  const std::vector<Constraint> cs = build_constraints(mk.model, *mk.kernels, o);
+  // The sole pitched toe-down by 0.1 rad about the tip's y axis, its origin 1 cm high: the toe
+  // corners are at 0.01 - 0.068 sin 0.1 = 0.0032 m, the heel corners at 0.01 + 0.04 sin 0.1.
+  const double c = std::cos(0.1), s = std::sin(0.1);
+  const double pitched[9] = {c, 0, s, 0, 1, 0, -s, 0, c};
+  const std::vector<double> v = signals(mk, {}, 0.01, pitched);
+  std::vector<double> heights;
+  for (const Constraint& k : cs)
+    if (k.name.rfind("swing_clearance", 0) == 0) {
+      heights.push_back(-evaluate_affine(k.g, v));
+      EXPECT_EQ(k.limit, -0.002);
+    }
+  ASSERT_EQ(heights.size(), 4u);
+  EXPECT_NEAR(heights[0], 0.01 + 0.04 * s, 1e-15);
+  EXPECT_NEAR(heights[1], 0.01 - 0.068 * s, 1e-15);
+  EXPECT_NEAR(heights[2], 0.01 - 0.068 * s, 1e-15);
+  EXPECT_NEAR(heights[3], 0.01 + 0.04 * s, 1e-15);
 }
 
 }  // namespace

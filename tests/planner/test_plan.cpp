@@ -136,7 +136,9 @@ TEST(Plan, SafeTimeSolvesCertifiesAndVerifies) {
   EXPECT_FALSE(untrusted.certified) << untrusted.report.dump(2);
   EXPECT_EQ(untrusted.report["integrity"]["loosened"].size(), mk.model.joints.size());
   for (const Constraint& c : untrusted.constraints)
-    if (c.kind == "velocity") EXPECT_EQ(c.limit, 5.0) << c.name;
+    if (c.kind == "velocity") {
+      EXPECT_EQ(c.limit, 5.0) << c.name;
+    }
 }
 
 // The energy-minimum of T in [1, 5] is the shortest step, T = 1, with E = 0.114765 for both

@@ -89,7 +89,8 @@ TEST_F(VerifyIntegrity, TheUntouchedPlanVerifiesAndSaysWhatItChecked) {
   const std::string checked = report["coverage"]["checked"].dump();
   for (const char* family : {"position", "velocity", "torque", "ZMP along x", "normal force"})
     EXPECT_NE(checked.find(family), std::string::npos) << family << " in " << checked;
-  EXPECT_NE(r.err.find("clearance not checked"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("swing sole corners above the ground not checked"), std::string::npos)
+      << r.err;
 }
 
 TEST_F(VerifyIntegrity, RelaxedLimitsAreRefusedUnlessTheProblemFileIsGiven) {
