@@ -61,6 +61,11 @@ std::vector<Interval> derivative(const std::vector<Interval>& c) {
 Interval range(const std::vector<Interval>& c, Interval ua, Interval ub) {
   const std::size_t n = c.size();
   if (n == 0) return Interval(0.0);
+  // An empty (NaN) coefficient or endpoint is a failed computation: the hulls below would ignore
+  // it and return a valid-looking range of the rest.
+  if (is_empty(ua) || is_empty(ub)) return Interval::empty();
+  for (const Interval& ck : c)
+    if (is_empty(ck)) return Interval::empty();
   Interval result = hull(horner_n(c.data(), n, ua), horner_n(c.data(), n, ub));
   if (n <= 2) return result;  // constant or linear: extremes at the endpoints
   // P' (n - 1 coefficients) and P'' (n - 2), on the stack for moderate degrees.
@@ -227,13 +232,17 @@ Interval InputEnclosures::range_s(int joint, int deriv, double s0, double s1) co
   for (int r = first; r <= last; ++r) {
     const Interval ua = r == first ? basis_.local_coordinate(r, s0) : Interval(-0.5);
     const Interval ub = r == last ? basis_.local_coordinate(r, s1) : Interval(0.5);
+    Interval part;
     if (deriv <= 2) {
-      result = hull(result, poly::range(coeffs(joint, deriv, r), ua, ub));
+      part = poly::range(coeffs(joint, deriv, r), ua, ub);
     } else {
       std::vector<Interval> c = coeffs(joint, 2, r);
       for (int d = 2; d < deriv; ++d) c = scaled(poly::derivative(c), basis_.num_spans());
-      result = hull(result, poly::range(c, ua, ub));
+      part = poly::range(c, ua, ub);
     }
+    // An empty span range is a NaN upstream: hull would drop it, so fail closed instead.
+    if (is_empty(part)) return Interval::empty();
+    result = hull(result, part);
   }
   return result;
 }

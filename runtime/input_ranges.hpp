@@ -63,7 +63,8 @@ std::vector<Interval> derivative(const std::vector<Interval>& c);
 
 /// An enclosure of {P(u) : P with coefficients in c, u in [ua*, ub*]} for every ua* in ua and
 /// ub* in ub with ua* <= ub*: a tight enclosure of the exact range over the exact domain when
-/// ua and ub are tight enclosures of its endpoints. See the header comment, point 3.
+/// ua and ub are tight enclosures of its endpoints. See the header comment, point 3. Empty when
+/// a coefficient, ua or ub is empty (a NaN upstream), so that it fails closed.
 Interval range(const std::vector<Interval>& c, Interval ua, Interval ub);
 
 /// Taylor shift: coefficients b with sum_j b[j] (x - x0)^j = sum_k c[k] x^k, for every x0 in the

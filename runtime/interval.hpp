@@ -204,7 +204,9 @@ inline double mag(Interval x) {
 
 // ---- set operations (exact, no rounding) ---------------------------------------------------
 
-/// The smallest interval containing both; an empty operand is ignored.
+/// The smallest interval containing both; an empty operand is ignored (set union). Where an empty
+/// value means a failed computation (a NaN from a kernel) rather than the empty set, test
+/// is_empty before merging, or the failure vanishes (runtime/interval_bound.cpp fails closed).
 inline Interval hull(Interval a, Interval b) {
   if (is_empty(a)) return b;
   if (is_empty(b)) return a;

@@ -1,9 +1,22 @@
 #include "runtime/interval_bound.hpp"
 
+#include <limits>
 #include <queue>
 #include <stdexcept>
 
 namespace safemotion {
+namespace {
+
+/// The enclosure of g on the piece last evaluated, failing closed: g is a real function defined on
+/// every s, so an empty (NaN) enclosure, or one with lo > hi, can only mean that a kernel or the
+/// trajectory produced NaN. The bound is then the entire line, which proves no finite limit, and
+/// it is not merged away by hull (which ignores an empty operand, as a set union must).
+Interval enclosure_or_entire(const PieceEnclosure& piece, const Affine& g) {
+  const Interval e = piece.enclose(g);
+  return is_empty(e) ? Interval::entire() : e;
+}
+
+}  // namespace
 
 double split_point(double s0, double s1, int i, int n) {
   if (i <= 0) return s0;
@@ -24,7 +37,7 @@ std::vector<Bound> IntervalBounder::uniform(const std::vector<Affine>& gs, doubl
     for (const SplinePiece& p : pieces(a, b)) {
       piece_.evaluate(p.lo, p.hi, p.span, settings.form, settings.order);
       for (size_t g = 0; g < gs.size(); ++g) {
-        const Interval e = piece_.enclose(gs[g]);
+        const Interval e = enclosure_or_entire(piece_, gs[g]);
         if (is_empty(out[g].enclosure) || e.hi > out[g].enclosure.hi) {
           out[g].worst_lo = p.lo;
           out[g].worst_hi = p.hi;
@@ -39,9 +52,11 @@ std::vector<Bound> IntervalBounder::uniform(const std::vector<Affine>& gs, doubl
 IntervalBounder::Adaptive IntervalBounder::adaptive(const Affine& g, double s0, double s1,
                                                     const BoundSettings& settings, double tol,
                                                     double limit, long max_evaluations) {
+  // Keys are never NaN (an empty enclosure is keyed +inf), so operator< is a strict weak order.
   struct Item {
     double upper, lo, hi;
     int span;
+    bool failed;  // an enclosure on the piece was empty: g cannot be bounded there
     bool operator<(const Item& o) const { return upper < o.upper; }
   };
   const long start = piece_.evaluations();
@@ -50,10 +65,13 @@ IntervalBounder::Adaptive IntervalBounder::adaptive(const Affine& g, double s0, 
   r.lower = -std::numeric_limits<double>::infinity();
   auto push = [&](double lo, double hi, int span) {
     piece_.evaluate(lo, hi, span, settings.form, settings.order);
-    queue.push({piece_.enclose(g).hi, lo, hi, span});
+    const Interval e = piece_.enclose(g);
     const double mid = 0.5 * lo + 0.5 * hi;  // a point of the piece: its enclosure's lo <= g(mid)
     piece_.evaluate(mid, mid, span, Form::Natural, 0);
-    r.lower = std::max(r.lower, piece_.enclose(g).lo);
+    const Interval at_mid = piece_.enclose(g);
+    const bool failed = is_empty(e) || is_empty(at_mid);
+    queue.push({failed ? std::numeric_limits<double>::infinity() : e.hi, lo, hi, span, failed});
+    if (!failed) r.lower = std::max(r.lower, at_mid.lo);
   };
   for (const SplinePiece& p : pieces(s0, s1)) push(p.lo, p.hi, p.span);
   while (true) {
@@ -63,7 +81,8 @@ IntervalBounder::Adaptive IntervalBounder::adaptive(const Affine& g, double s0, 
     r.worst_hi = top.hi;
     const double mid = 0.5 * top.lo + 0.5 * top.hi;
     const bool cannot_split = !(top.lo < mid && mid < top.hi);
-    if (r.upper <= limit || r.upper - r.lower <= tol || cannot_split ||
+    // A failed piece stays on top (+inf) and splitting cannot repair it: stop with upper = +inf.
+    if (top.failed || r.upper <= limit || r.upper - r.lower <= tol || cannot_split ||
         piece_.evaluations() - start >= max_evaluations)
       break;
     queue.pop();

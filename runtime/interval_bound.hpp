@@ -15,6 +15,9 @@ struct BoundSettings {
   int splits = 1;  // N_b, uniform sub-intervals
 };
 
+// Both bounders fail closed: an empty (NaN) enclosure of g on any piece, which only a NaN from a
+// kernel or the trajectory can give, makes the bound [-inf, inf] (upper bound +inf), so it proves
+// no limit; it is never merged away.
 struct Bound {
   Interval enclosure;     // contains g(s) for every s in [s0, s1]
   double worst_lo = 0.0;  // the sub-interval whose upper bound is the largest

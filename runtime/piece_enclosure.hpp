@@ -38,7 +38,8 @@ class PieceEnclosure {
   /// inclusion is used. Counts one evaluation.
   void evaluate(double a, double b, int span, Form form, int order);
 
-  /// An enclosure of {g(s) : s in [a, b]} for the piece last evaluated.
+  /// An enclosure of {g(s) : s in [a, b]} for the piece last evaluated; empty (NaN) when a kernel
+  /// or input gave NaN in either form (never the other form alone).
   Interval enclose(const Affine& g) const;
 
   int signal_count() const { return static_cast<int>(natural_.size()); }

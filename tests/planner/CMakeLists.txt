@@ -4,6 +4,7 @@ add_executable(test_planner
   test_dense_bfgs.cpp
   test_nlp.cpp
   test_plan.cpp
+  test_fail_closed.cpp
 )
 target_include_directories(test_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_planner PRIVATE safemotion_planner safemotion_shipped GTest::gtest_main)

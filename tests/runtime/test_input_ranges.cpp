@@ -65,6 +65,19 @@ TEST(PolyRange, KnownPolynomials) {
   EXPECT_TRUE(contains(b[0], 9.0) && contains(b[1], 6.0) && contains(b[2], 1.0));
 }
 
+TEST(PolyRange, EmptyOperandGivesEmpty) {
+  // A NaN anywhere is a failed computation upstream: the range must stay empty (fail closed),
+  // not become the hull of what is left. Degree 1 and degree 3 (the refinement path).
+  for (const auto& c : {thin({1, 2}), thin({0, -3, 0, 1})}) {
+    EXPECT_TRUE(is_empty(poly::range(c, Interval::empty(), Interval(1.0))));
+    EXPECT_TRUE(is_empty(poly::range(c, Interval(-1.0), Interval::empty())));
+    EXPECT_TRUE(is_empty(poly::range(c, Interval(std::nan(""), -1.0), Interval(1.0))));
+    std::vector<Interval> bad = c;
+    bad.back() = Interval::empty();
+    EXPECT_TRUE(is_empty(poly::range(bad, Interval(-1.0), Interval(1.0))));
+  }
+}
+
 struct Case {
   int p = 0;
   std::vector<double> ctrl;
