@@ -1,5 +1,6 @@
 #include "codegen/passes/fold_constants.hpp"
 
+#include <cfloat>
 #include <cmath>
 
 #include "codegen/passes/rebuild.hpp"
@@ -7,9 +8,25 @@
 namespace safemotion::codegen {
 namespace {
 
+/// The FMA residual tests below are exact only away from underflow. The residual of a product
+/// a * b, or of a quotient r = a / b checked as r * b - a, is a multiple of 2^(e_x + e_y - 104)
+/// for its two factors x, y (e = ilogb, 52 fraction bits each); when that step is below 2^-1074
+/// a nonzero residual, and so an inexact result, can round to 0 in the FMA (1e-160 * 1e-160, or a
+/// product or quotient that underflows to 0). With e_x + e_y >= -1022 + 52 = -970 every nonzero
+/// residual is a nonzero double (and it is the exact error: Boldo and Daumas' condition), so the
+/// test can be trusted. Below that, the result counts as inexact and keeps an outward enclosure.
+constexpr int kMinExponentSum = (DBL_MIN_EXP - 1) + (DBL_MANT_DIG - 1);  // -1022 + 52
+
+/// Both nonzero (ilogb(0) is not a number to add) and far enough from underflow.
+bool residual_trusted(double x, double y) {
+  return x != 0.0 && y != 0.0 && std::ilogb(x) + std::ilogb(y) >= kMinExponentSum;
+}
+
 /// True when OP on the doubles A and B is exactly representable as the rounded result R, so
-/// the folded constant is thin. Error-free transformations decide it: TwoSum for + and -, an
-/// FMA residual for *, / and squares; sin and cos only at the exact points sin 0 and cos 0.
+/// the folded constant is thin. Error-free transformations decide it: TwoSum for + and - (exact
+/// under underflow too: every sum of doubles is a multiple of 2^-1074), an FMA residual for *, /
+/// and squares where it cannot underflow (above); sin and cos only at the exact points sin 0 and
+/// cos 0.
 bool exact_result(Op op, double a, double b, double r) {
   switch (op) {
     case Op::Neg:
@@ -22,11 +39,15 @@ bool exact_result(Op op, double a, double b, double r) {
       return err == 0.0;
     }
     case Op::Mul:
-      return std::fma(a, b, -r) == 0.0;
+      if (a == 0.0 || b == 0.0) return true;  // exactly 0
+      return residual_trusted(a, b) && std::fma(a, b, -r) == 0.0;
     case Op::Square:
-      return std::fma(a, a, -r) == 0.0;
+      if (a == 0.0) return true;
+      return residual_trusted(a, a) && std::fma(a, a, -r) == 0.0;
     case Op::Div:
-      return b != 0.0 && std::fma(r, b, -a) == 0.0;
+      if (b == 0.0) return false;
+      if (a == 0.0) return true;  // exactly 0
+      return residual_trusted(r, b) && std::fma(r, b, -a) == 0.0;
     case Op::Sin:
       return a == 0.0;
     case Op::Cos:

@@ -23,3 +23,10 @@ target_compile_definitions(test_form_enclosure PRIVATE
                            SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_form_enclosure TEST_PREFIX "enclosure." DISCOVERY_MODE PRE_TEST
                      NO_PRETTY_VALUES PROPERTIES LABELS enclosure TIMEOUT 300)
+
+# Constant folding of underflowing products, squares and quotients keeps an enclosure (MPFR).
+add_executable(test_fold_enclosure test_fold_enclosure.cpp)
+target_include_directories(test_fold_enclosure PRIVATE ${PROJECT_SOURCE_DIR} ${MPFI_INCLUDE_DIR})
+target_link_libraries(test_fold_enclosure PRIVATE safemotion_codegen ${MPFR_LIBRARY} ${GMP_LIBRARY}
+                      GTest::gtest_main)
+gtest_discover_tests(test_fold_enclosure TEST_PREFIX "enclosure." PROPERTIES LABELS enclosure)
