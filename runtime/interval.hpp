@@ -22,7 +22,8 @@
 //    widen by 4 steps; results are clamped to [-1, 1] and include ±1 when an extremum may lie
 //    inside. Arguments beyond 2^51 * pi/2 (about 3.5e15) in magnitude give [-1, 1].
 //
-// Build with -ffp-contract=off and never with -ffast-math (see docs/INTERVALS.md).
+// Build with -ffp-contract=off and never with -ffast-math or any of its parts (see
+// docs/INTERVALS.md).
 #pragma once
 
 #include <cfloat>
@@ -49,8 +50,29 @@
 #define SAFEMOTION_IV_INLINE inline
 #endif
 
-#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
-#error "runtime/interval.hpp is not sound under -ffast-math or -ffinite-math-only"
+// Value-changing floating-point options are refused wherever the compiler says they are on
+// (tests/enclosure/check_fp_flags.cmake; docs/INTERVALS.md lists what each compiler reveals).
+// gcc 12 defines a macro for each; clang 14 only for -ffast-math and -ffinite-math-only (or both
+// -fno-honor-nans and -fno-honor-infinities), so under clang -freciprocal-math,
+// -fassociative-math, -fno-signed-zeros, -fapprox-func and the like pass unseen: the kernel
+// targets and the JIT end their flags with -fno-fast-math, which turns every one of them off.
+#if defined(__FAST_MATH__)
+#error "runtime/interval.hpp is not sound under -ffast-math (or -Ofast)"
+#endif
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "runtime/interval.hpp is not sound under -ffinite-math-only: empty is NaN, unbounded is inf"
+#endif
+#if defined(__RECIPROCAL_MATH__)
+#error "runtime/interval.hpp is not sound under -freciprocal-math: x / c would round twice"
+#endif
+#if defined(__ASSOCIATIVE_MATH__)
+#error "runtime/interval.hpp is not sound under -fassociative-math: sums would be reordered"
+#endif
+#if defined(__NO_SIGNED_ZEROS__)
+#error "runtime/interval.hpp is not sound under -fno-signed-zeros: -0 and +0 bound differently"
+#endif
+#if defined(__GNUC__) && !defined(__clang__) && defined(__GCC_IEC_559) && __GCC_IEC_559 == 0
+#error "runtime/interval.hpp needs IEEE 754 arithmetic: gcc says an option (-f...-math) breaks it"
 #endif
 static_assert(FLT_EVAL_METHOD == 0,
               "interval bounds need double arithmetic without excess precision");

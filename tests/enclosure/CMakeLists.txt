@@ -24,6 +24,26 @@ target_compile_definitions(test_form_enclosure PRIVATE
 gtest_discover_tests(test_form_enclosure TEST_PREFIX "enclosure." DISCOVERY_MODE PRE_TEST
                      NO_PRETTY_VALUES PROPERTIES LABELS enclosure TIMEOUT 300)
 
+# runtime/interval.hpp refuses every value-changing floating-point option the compiler reveals
+# (-ffast-math and its parts), with gcc and with clang 14 where installed.
+find_program(SAFEMOTION_GXX NAMES g++-12 g++)
+find_program(SAFEMOTION_CLANGXX NAMES clang++-14 clang++)
+foreach(kind gcc clang)
+  set(cxx ${SAFEMOTION_GXX})
+  if(kind STREQUAL "clang")
+    set(cxx ${SAFEMOTION_CLANGXX})
+  endif()
+  if(NOT cxx)
+    message(STATUS "enclosure.fp_flags_refused.${kind}: no compiler found, test not added")
+    continue()
+  endif()
+  add_test(NAME enclosure.fp_flags_refused.${kind}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${cxx} -DKIND=${kind} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fp_flags_${kind}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fp_flags.cmake)
+  set_tests_properties(enclosure.fp_flags_refused.${kind} PROPERTIES LABELS enclosure TIMEOUT 120)
+endforeach()
+
 # Constant folding of underflowing products, squares and quotients keeps an enclosure (MPFR).
 add_executable(test_fold_enclosure test_fold_enclosure.cpp)
 target_include_directories(test_fold_enclosure PRIVATE ${PROJECT_SOURCE_DIR} ${MPFI_INCLUDE_DIR})
