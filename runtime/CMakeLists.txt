@@ -22,6 +22,7 @@ add_library(safemotion_runtime
   trajectory_report.cpp
   experiment_table1.cpp
   problem_file.cpp
+  fp_environment.cpp
 )
 target_include_directories(safemotion_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(safemotion_runtime PUBLIC safemotion_interval safemotion_codegen nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "runtime/fp_environment.hpp"
 #include "runtime/input_ranges.hpp"
 #include "runtime/planner/boundary.hpp"
 #include "runtime/planner/setup.hpp"
@@ -56,6 +57,7 @@ Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
   c.settings = settings;
   c.worst_margin = std::numeric_limits<double>::infinity();
   try {
+    require_sound_fp_environment("certify");
     if (settings.intervals < 1 || settings.splits < 1)
       throw std::invalid_argument("intervals and splits must be >= 1");
     BoundSettings b;
@@ -209,6 +211,7 @@ Json dense_json(const DenseCheck& d, const std::vector<Constraint>& constraints)
 
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples, const FineSettings& fine) {
+  require_sound_fp_environment("verify");
   Verification v;
   v.constraints = document_constraints(doc, mk, source);
   const Trajectory& t = doc.trajectory;

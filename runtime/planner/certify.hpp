@@ -46,7 +46,8 @@ struct Certificate {
 };
 
 /// Bounds every constraint over each interval of SETTINGS (intervals, splits, form, order; tol >
-/// 0: adaptive bisection to tol). Never throws: a failure to bound is reported as not certified.
+/// 0: adaptive bisection to tol). Never throws: a failure to bound, or a floating-point environment
+/// that cannot support sound bounds (runtime/fp_environment.hpp), is reported as not certified.
 Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
                     const std::vector<Constraint>& constraints, const Discretisation& settings);
 
@@ -95,6 +96,7 @@ struct Verification {
 };
 
 /// The independent check of a trajectory file (DOC, read from SOURCE; MK its model and kernels).
+/// Throws FpEnvironmentError (a UserError) when the floating-point environment is unsound.
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples,
                                const FineSettings& fine = {});

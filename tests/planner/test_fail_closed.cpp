@@ -2,19 +2,27 @@
 // certify, whether every piece is NaN or only one sub-interval piece among many (the hull of the
 // pieces must not drop it), through the natural form, the Taylor form (its intersection with the
 // natural one must not keep the valid half) and adaptive bisection (its queue must not misorder
-// a NaN key).
+// a NaN key). And certification refuses a floating-point environment that cannot support sound
+// bounds (runtime/fp_environment.hpp).
 //
 // The kernel set is synthetic: one joint, output 0 equal to q, the other outputs 0, poisoned on
 // request. Kernels are plain function pointers, so the poison is a global the tests set.
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "runtime/fp_environment.hpp"
 #include "runtime/interval_bound.hpp"
 #include "runtime/planner/certify.hpp"
+#include "runtime/trajectory_file.hpp"
+
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 
 namespace safemotion::planner {
 namespace {
@@ -230,6 +238,71 @@ TEST(FailClosed, EmptyTaylorFormIsNotRescuedByNatural) {
   expect_fine_bounds_fail(k);
   expect_bounders_entire(k, Form::Taylor);
 }
+
+// ---- the floating-point environment ------------------------------------------------------------
+
+/// Restores the rounding mode (and MXCSR) however the test ends.
+struct FpStateGuard {
+  int rounding = std::fegetround();
+#if defined(__x86_64__)
+  unsigned csr = _mm_getcsr();
+#endif
+  ~FpStateGuard() {
+#if defined(__x86_64__)
+    _mm_setcsr(csr);
+#endif
+    std::fesetround(rounding);
+  }
+};
+
+TEST(FailClosed, CertifyRefusesDirectedRounding) {
+  const KernelSet k = synthetic_kernels(true);
+  expect_control_certifies(k);
+  const Trajectory t = ramp();
+  Certificate c;
+  {
+    const FpStateGuard guard;
+    ASSERT_EQ(std::fesetround(FE_UPWARD), 0);
+    c = certify(k, t, constraints(), safe("natural"));
+  }
+  EXPECT_FALSE(c.certified);
+  EXPECT_NE(c.failure.find("certify: the floating-point environment"), std::string::npos)
+      << c.failure;
+  EXPECT_NE(c.failure.find("rounding mode is upward"), std::string::npos) << c.failure;
+}
+
+#if defined(__x86_64__)
+TEST(FailClosed, CertifyRefusesFlushToZero) {
+  const KernelSet k = synthetic_kernels(true);
+  expect_control_certifies(k);
+  const Trajectory t = ramp();
+  Certificate c;
+  {
+    const FpStateGuard guard;
+    _mm_setcsr(_mm_getcsr() | 0x8000u);  // FTZ
+    c = certify(k, t, constraints(), safe("natural"));
+  }
+  EXPECT_FALSE(c.certified);
+  EXPECT_NE(c.failure.find("flush-to-zero is on (MXCSR FTZ)"), std::string::npos) << c.failure;
+}
+
+TEST(FailClosed, VerifyRefusesDenormalsAreZero) {
+  const std::string path = std::string(SAFEMOTION_SOURCE_DIR) + "/models/hoap3/reference_step.json";
+  const TrajectoryDocument doc = read_trajectory_file(path);
+  const ModelWithKernels mk = load_model_with_kernels(
+      doc.model, std::string(SAFEMOTION_SOURCE_DIR) + "/models/hoap3", path, shipped_kernels());
+  const FpStateGuard guard;
+  _mm_setcsr(_mm_getcsr() | 0x0040u);  // DAZ
+  try {
+    verify_trajectory(doc, mk, path, 1000);
+    ADD_FAILURE() << "verify_trajectory accepted DAZ";
+  } catch (const FpEnvironmentError& e) {
+    EXPECT_NE(std::string(e.what()).find("verify: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("denormals-are-zero is on (MXCSR DAZ)"), std::string::npos)
+        << e.what();
+  }
+}
+#endif
 
 }  // namespace
 }  // namespace safemotion::planner

@@ -10,6 +10,7 @@ add_executable(test_runtime
   test_trajectory.cpp
   test_trajectory_file.cpp
   test_problem_file.cpp
+  test_fp_environment.cpp
 )
 target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR} ${MPFR_INCLUDE_DIR})
 target_link_libraries(test_runtime PRIVATE safemotion_runtime ${MPFR_LIBRARY} ${GMP_LIBRARY}
