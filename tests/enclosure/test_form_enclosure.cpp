@@ -18,11 +18,14 @@
 //    value of the constraint, and its `lower` is <= the largest sampled value.
 //
 // The double value at a point is not the exact real value (the B-spline and the kernel round).
-// A value outside an enclosure is a near-miss, not a failure, when the thin natural enclosure at
-// that point (PieceEnclosure::evaluate(s, s) natural, which encloses the exact value there)
-// overlaps the enclosure and the value is within rounding of it (2^-36 of the magnitudes
-// involved); otherwise it is a failure. A real miss is either disjoint from the thin enclosure
-// or much larger than rounding. Near-misses are counted and printed.
+// A value outside an enclosure is a near-miss when the thin natural enclosure at that point
+// (PieceEnclosure::evaluate(s, s) natural, which encloses the exact value there) overlaps the
+// enclosure and the value is within rounding of it (2^-36 of the magnitudes involved), and a
+// plain miss otherwise (disjoint from the thin enclosure, or much larger than rounding). Both are
+// failures: a near-miss is consistent with containment of the exact value, but none has ever been
+// measured, so one is a change to investigate (and perhaps explain), not noise. A NaN double
+// value is undefined, not a miss, where the thin and the tested enclosures are both unbounded
+// (f_z = 0 in a ZMP ratio); such values are counted.
 //
 // At a knot the span on the right gives the double value (BSpline::basis) while a piece ending
 // at the knot carries the polynomial of the span on the left; for degree 2, where q-ddot jumps
@@ -350,10 +353,10 @@ class ThinAt {
   bool done_ = false;
 };
 
-enum class Verdict { Inside, NearMiss, Failure };
+enum class Verdict { Inside, Undefined, Failure };
 
 struct Tally {
-  long failures = 0, near_misses = 0;
+  long failures = 0, near_misses = 0, undefined = 0;
   double worst_near_miss = 0.0;  // distance / scale
 };
 
@@ -366,11 +369,13 @@ Verdict judge(Interval enclosure, double v, Interval thin, Tally& tally, std::st
   }
   if (contains(enclosure, v)) return Verdict::Inside;
   if (std::isnan(v)) {
-    if (!is_bounded(thin)) {  // undefined at s (f_z = 0), by both
-      ++tally.near_misses;
-      return Verdict::NearMiss;
+    if (!is_bounded(thin) && !is_bounded(enclosure)) {  // undefined at s (f_z = 0), by both
+      ++tally.undefined;
+      return Verdict::Undefined;
     }
-    why = "double value NaN where the thin enclosure at s is bounded " + hex(thin);
+    why = "double value NaN where " + (is_bounded(thin)
+                                           ? "the thin enclosure at s is bounded " + hex(thin)
+                                           : std::string("the enclosure is bounded"));
     return Verdict::Failure;
   }
   if (is_empty(thin) || is_empty(intersect(thin, enclosure))) {
@@ -390,7 +395,11 @@ Verdict judge(Interval enclosure, double v, Interval thin, Tally& tally, std::st
   }
   ++tally.near_misses;
   tally.worst_near_miss = std::max(tally.worst_near_miss, distance / scale);
-  return Verdict::NearMiss;
+  why = format(
+      "near-miss: outside the enclosure by %.3g (%.3g relative, within rounding), and the thin "
+      "enclosure at s %s overlaps it; none has been measured before: investigate",
+      distance, distance / scale, hex(thin).c_str());
+  return Verdict::Failure;
 }
 
 // ---- the fixture ------------------------------------------------------------------------------
@@ -552,11 +561,11 @@ TEST_P(FormEnclosure, EveryFormContainsSampledValues) {
                                 << seed_;
   std::printf(
       "[forms] %-14s %ld points, %d trajectories, %ld intervals (%ld cut at knots) in %ld pieces, "
-      "%ld functions x %d forms; %ld near-misses (worst %.3g relative), %ld failures; %ld "
-      "unbounded natural enclosures\n",
+      "%ld functions x %d forms; %ld failures (%ld near-misses, worst %.3g relative), %ld "
+      "undefined values; %ld unbounded natural enclosures\n",
       c.kernels().name.c_str(), points, trajectories, intervals, knot_crossing, pieces,
-      static_cast<long>(ng), nf, tally_.near_misses, tally_.worst_near_miss, tally_.failures,
-      unbounded);
+      static_cast<long>(ng), nf, tally_.failures, tally_.near_misses, tally_.worst_near_miss,
+      tally_.undefined, unbounded);
   std::string share;
   for (int f = 1; f < nf; ++f)
     share += format(" %s %.1f%%", forms[f].label().c_str(),
@@ -629,10 +638,10 @@ TEST_P(FormEnclosure, UniformBoundContainsSampledValues) {
   EXPECT_EQ(tally_.failures, 0) << tally_.failures << " failures in total; seed 0x" << std::hex
                                 << seed_;
   std::printf(
-      "[forms] %-14s uniform: %ld bounds, %ld points, %ld near-misses (worst %.3g), %ld "
-      "failures\n",
-      c.kernels().name.c_str(), bounds, points, tally_.near_misses, tally_.worst_near_miss,
-      tally_.failures);
+      "[forms] %-14s uniform: %ld bounds, %ld points, %ld failures (%ld near-misses, worst %.3g), "
+      "%ld undefined values\n",
+      c.kernels().name.c_str(), bounds, points, tally_.failures, tally_.near_misses,
+      tally_.worst_near_miss, tally_.undefined);
 }
 
 TEST_P(FormEnclosure, AdaptiveBoundBracketsSampledMaximum) {

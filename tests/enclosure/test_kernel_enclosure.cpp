@@ -14,10 +14,12 @@
 // every interval operation contains the round-to-nearest result of its double operation on any
 // members of its operands (rounding to nearest is monotone; libm's sin and cos err by at most an
 // ulp, the interval versions widen by four), so the double kernel's value at x lies in the result
-// over any box containing x, although it is not the exact real value. A value outside is still
-// not condemned at once: it is a near-miss when the thin-box result at x (which encloses the
-// exact value at x) contains it and overlaps the wide result, and a failure otherwise. Near-misses
-// are counted and printed; by the argument above there should be none.
+// over any box containing x, although it is not the exact real value. So every value outside is a
+// failure. The report says which kind: a near-miss when the thin-box result at x (which encloses
+// the exact value at x) contains it and overlaps the wide result (consistent with containment of
+// the exact value, but not with the argument above: none has ever been measured), and a plain
+// miss otherwise. A NaN double value (a division by 0 at x) is undefined, not a miss, when the
+// thin-box and the wide results are both unbounded; these are counted.
 //
 // What sampling in doubles cannot see: an operation that rounds its bounds to nearest instead of
 // outward (the double value sits on the bound); tests/enclosure/test_interval_mpfi.cpp checks the
@@ -276,17 +278,21 @@ class ProgramWalk {
 
 // ---- judging one value ------------------------------------------------------------------------
 
+enum class Verdict { Undefined, NearMiss, Failure };
+
 /// V, the double kernel's value of one output at x, is outside WIDE, the interval kernel's result
 /// over a box containing x; THIN is the result on [x, x], which encloses the exact value at x.
-/// True for a near-miss (consistent with containment of the exact value); false, with WHY set,
-/// for a failure.
-bool near_miss(Interval wide, double v, Interval thin, std::string& why) {
+/// Undefined when V is NaN where both results are unbounded (the real value may be undefined at
+/// x, a division by 0); otherwise a failure, of the near-miss kind when it is consistent with
+/// containment of the exact value. Sets WHY for both kinds of failure.
+Verdict judge(Interval wide, double v, Interval thin, std::string& why) {
   if (is_empty(wide)) {
     why = "empty (NaN) enclosure";
   } else if (std::isnan(v)) {
-    // The real value may be undefined at x (a division by 0) only if the thin box says so.
-    if (!is_bounded(thin)) return true;
-    why = "double value NaN where the thin-box enclosure is bounded " + interval_text(thin);
+    if (!is_bounded(thin) && !is_bounded(wide)) return Verdict::Undefined;
+    why = "double value NaN where the " +
+          std::string(is_bounded(thin) ? "thin-box enclosure is bounded " + interval_text(thin)
+                                       : "enclosure is bounded");
   } else if (is_empty(thin) || !contains(thin, v)) {
     why = "outside the enclosure, and outside the thin-box enclosure " + interval_text(thin) +
           " at the point too";
@@ -294,9 +300,13 @@ bool near_miss(Interval wide, double v, Interval thin, std::string& why) {
     why = "outside the enclosure, and the thin-box enclosure " + interval_text(thin) +
           " (which contains the exact value) is disjoint from it";
   } else {
-    return true;
+    why = "near-miss: outside the enclosure, but inside the thin-box enclosure " +
+          interval_text(thin) +
+          ", which overlaps it; the double kernel's value must lie in the enclosure (see the top "
+          "of the file)";
+    return Verdict::NearMiss;
   }
-  return false;
+  return Verdict::Failure;
 }
 
 // ---- random boxes -----------------------------------------------------------------------------
@@ -482,7 +492,7 @@ TEST_P(KernelEnclosure, RandomBoxesContainSampledValues) {
   Sampler sampler(*km_, rng_);
   const long samples = samples_per_kernel();
   const int outs = entry_->outputs;
-  long boxes = 0, points = 0, near_misses = 0, unbounded = 0;
+  long boxes = 0, points = 0, near_misses = 0, undefined = 0, unbounded = 0;
   std::vector<double> rel_width, overestimate;
   Box wide(outs), thin_result(outs);
   std::vector<double> v(outs), sample_lo(outs), sample_hi(outs);
@@ -507,10 +517,13 @@ TEST_P(KernelEnclosure, RandomBoxesContainSampledValues) {
           have_thin = true;
         }
         std::string why;
-        if (near_miss(wide[o], v[o], thin_result[o], why))
-          ++near_misses;
-        else
-          report("containment failure", box, x, o, v[o], wide[o], why);
+        const Verdict verdict = judge(wide[o], v[o], thin_result[o], why);
+        if (verdict == Verdict::Undefined) {
+          ++undefined;
+          continue;
+        }
+        if (verdict == Verdict::NearMiss) ++near_misses;
+        report("containment failure", box, x, o, v[o], wide[o], why);
       }
     }
     for (int o = 0; o < outs; ++o) {
@@ -523,12 +536,13 @@ TEST_P(KernelEnclosure, RandomBoxesContainSampledValues) {
       if (sample_hi[o] > sample_lo[o]) overestimate.push_back(w / (sample_hi[o] - sample_lo[o]));
     }
   }
+  EXPECT_EQ(near_misses, 0) << near_misses << " near-misses (reported above); " << context();
   EXPECT_EQ(failures_, 0) << failures_ << " failing values in total; " << context();
   std::printf(
-      "[enclosure] %-15s %ld points in %ld boxes, %ld near-misses, %ld failures; median relative "
-      "width %.3g, median width / sampled range %.3g, %ld unbounded enclosures (seed 0x%" PRIx64
-      ")\n",
-      entry_->name.c_str(), points, boxes, near_misses, failures_, median(rel_width),
+      "[enclosure] %-15s %ld points in %ld boxes, %ld failures (%ld of them near-misses), %ld "
+      "undefined values; median relative width %.3g, median width / sampled range %.3g, %ld "
+      "unbounded enclosures (seed 0x%" PRIx64 ")\n",
+      entry_->name.c_str(), points, boxes, failures_, near_misses, undefined, median(rel_width),
       median(overestimate), unbounded, seed_);
   if (samples < kDefaultSamplesPerKernel)
     std::printf("[enclosure] note: SAFEMOTION_ENCLOSURE_SAMPLES=%ld is below the default %ld\n",
