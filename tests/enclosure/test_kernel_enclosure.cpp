@@ -5,7 +5,10 @@
 //    points inside it (the exact bounds, all corners of a few inputs, uniform points); every
 //    output value must lie in its interval.
 //  - EveryInstructionContainsSampledValues: the same for every instruction of the list, not only
-//    the outputs (an operation that misses part of its range can hide in a wide output).
+//    the outputs (an operation that misses part of its range can hide in a wide output), twice:
+//    with each operation's rule from the op table, and as the compiled interval kernel computes
+//    it (kernel_walk.hpp: IntervalReg, set-double operations, mul_pos/mul_neg), after checking
+//    that this walk's outputs are the compiled kernel's, bound for bound.
 //  - ThinBoxContainsDoubleValue: the result on [x, x] contains the double kernel's value at x.
 //  - NestedBoxesGiveNestedEnclosures: inclusion isotonicity, B ⊇ B' gives F(B) ⊇ F(B').
 //
@@ -49,6 +52,7 @@
 #include "frontend/chain_builder.hpp"
 #include "frontend/urdf_loader.hpp"
 #include "kernel_registry.hpp"
+#include "kernel_walk.hpp"
 #include "runtime/interval.hpp"
 
 namespace safemotion::testing {
@@ -552,25 +556,31 @@ TEST_P(KernelEnclosure, RandomBoxesContainSampledValues) {
 /// Every instruction, not only the outputs: over a box each instruction's interval contains its
 /// double value at every sampled point. An output interval is often so much wider than the range
 /// (dependency) that an operation missing part of its range (a sin or cos extremum, say) hides
-/// inside it; at the instruction it cannot. The walk uses the same interval operations as the
-/// compiled kernel, and is first checked to compute what the compiled kernels compute.
+/// inside it; at the instruction it cannot. Two interval walks are checked: the op table's rules
+/// (what folding and the interpreter rely on), and the compiled interval kernel's own operations
+/// (kernel_walk.hpp), which is first checked to give the compiled kernel's results; the double
+/// walk is first checked to give the double kernel's values.
 TEST_P(KernelEnclosure, EveryInstructionContainsSampledValues) {
   Sampler sampler(*km_, rng_);
   const ProgramWalk walk(km_->program);
+  const KernelWalk kernel_walk(km_->program);
   const Program& p = km_->program;
   const int outs = entry_->outputs;
-  std::vector<Interval> iv;
+  std::vector<Interval> iv, kv;
   std::vector<double> dv, v(outs);
   Box result(outs);
   std::vector<Point> pts;
   // The list must be the one the kernels were compiled from: the same double values, bit for
-  // bit. The compiled interval kernel may specialise operations (mul_pos, thin constants), so its
-  // results are compared with the op-table walk for information only.
+  // bit, and the kernel walk's interval results, bound for bound (the same operations on the same
+  // values in the same order, so its intermediate slots are the compiled kernel's as well). The
+  // op-table walk may differ from the compiled kernel, which specialises operations (mul_pos, thin
+  // constants); that is counted for information only.
   long differ = 0;
   for (int k = 0; k < 64; ++k) {
     const Box box = sampler.box();
     sampler.points(box, 4, pts);
     walk.enclose(box, iv);
+    kernel_walk.enclose(box, kv);
     walk.evaluate(pts[3], dv);
     interval(box, result);
     values(pts[3], v);
@@ -583,14 +593,22 @@ TEST_P(KernelEnclosure, EveryInstructionContainsSampledValues) {
           << context() << "\n  output " << output_name(o)
           << format(": list %a, kernel %a", dv[slot], v[o]) << "\n  point:\n"
           << point_text(*km_, pts[3]);
+      ASSERT_TRUE(kv[slot] == result[o])
+          << "the kernel walk (tests/enclosure/kernel_walk.hpp) does not compute what the compiled "
+             "interval kernel computes (interval_emitter.cpp changed, or a stale generated/?): "
+          << context() << "\n  output " << output_name(o) << ": walk " << interval_text(kv[slot])
+          << ", kernel " << interval_text(result[o]) << "\n  box (Interval{lo, hi} per input):\n"
+          << box_text(*km_, box);
     }
   }
   const long samples = std::max<long>(4096, samples_per_kernel() / 4);
   long points = 0, boxes = 0, checked = 0;
+  long walk_failures[2] = {0, 0};  // op-table walk, kernel walk
   while (points < samples) {
     const Box box = sampler.box(boxes % 8 == 7 ? 4 * kPi : 0.0);
     ++boxes;
     walk.enclose(box, iv);
+    kernel_walk.enclose(box, kv);
     sampler.points(box, static_cast<int>(std::min<long>(64, samples - points)), pts);
     for (const Point& x : pts) {
       ++points;
@@ -598,22 +616,31 @@ TEST_P(KernelEnclosure, EveryInstructionContainsSampledValues) {
       for (int k = 0; k < p.size(); ++k) {
         if (p.code[k].op == Op::Const || p.code[k].op == Op::Input) continue;
         ++checked;
-        if (!ProgramWalk::misses(iv[k], dv[k])) continue;
-        ++failures_;
-        if (failures_ > kMaxReports) continue;
-        ADD_FAILURE() << "instruction misses its value: " << context() << "\n"
-                      << walk.blame(k, iv, dv) << "  box (Interval{lo, hi} per input):\n"
-                      << box_text(*km_, box) << "  point:\n"
-                      << point_text(*km_, x);
+        for (int w = 0; w < 2; ++w) {
+          const std::vector<Interval>& intervals = w == 0 ? iv : kv;
+          if (!ProgramWalk::misses(intervals[k], dv[k])) continue;
+          ++walk_failures[w];
+          ++failures_;
+          if (failures_ > kMaxReports) continue;
+          ADD_FAILURE() << "instruction misses its value ("
+                        << (w == 0 ? "op-table rules, runtime/interval.hpp"
+                                   : "as the compiled kernel computes it, "
+                                     "runtime/interval_register.hpp")
+                        << "): " << context() << "\n"
+                        << walk.blame(k, intervals, dv) << "  box (Interval{lo, hi} per input):\n"
+                        << box_text(*km_, box) << "  point:\n"
+                        << point_text(*km_, x);
+        }
       }
     }
   }
   EXPECT_EQ(failures_, 0) << failures_ << " failing values in total; " << context();
   std::printf(
-      "[enclosure] %-15s %ld points in %ld boxes, %ld instruction values checked, %ld "
-      "failures; the compiled interval kernel differs from the op-table walk on %ld of %d "
-      "results\n",
-      entry_->name.c_str(), points, boxes, checked, failures_, differ, 64 * outs);
+      "[enclosure] %-15s %ld points in %ld boxes, %ld instruction values checked in each of two "
+      "walks, %ld failures (op table %ld, compiled kernel %ld); the compiled interval kernel "
+      "differs from the op-table walk on %ld of %d results\n",
+      entry_->name.c_str(), points, boxes, checked, failures_, walk_failures[0], walk_failures[1],
+      differ, 64 * outs);
 }
 
 /// Test 4a: the thin box [x, x] contains the double kernel's value at x (the argument at the top
