@@ -35,7 +35,8 @@ class IntervalBounder {
 
   /// Best-first bisection on one function: stops when the guaranteed upper bound of max g over
   /// [s0, s1] is within TOL of a guaranteed lower bound of it (an enclosure at a point), when it
-  /// proves g <= LIMIT, or after MAX_EVALUATIONS. Returns the guaranteed upper bound.
+  /// proves g <= LIMIT, or after MAX_EVALUATIONS. Returns the guaranteed upper bound (+inf at
+  /// once when an enclosure of g on a piece, or at its midpoint, is empty).
   struct Adaptive {
     double upper = 0.0;  // max g <= upper, guaranteed
     double lower = 0.0;  // max g >= lower, guaranteed (a point value's lower bound)

@@ -98,9 +98,9 @@ Interval PieceEnclosure::enclose(const Affine& g) const {
   const Interval remainder = c[order_] * taylor::power_range(radius_, order_);
   c.pop_back();
   const Interval value = poly::range(c, Interval(-radius_), Interval(radius_)) + remainder;
-  // An empty (NaN) form is a failed computation, not a proof that the set is empty: intersecting
-  // would return it, or (had intersect ignored empty operands) the other form alone, looking valid.
-  // Keep it empty so the bounder fails closed.
+  // An empty (NaN) form is a failed computation, not a sign of disjoint forms: return empty, which
+  // the bounders turn into the entire line, rather than throw below (fine_bounds does not catch)
+  // or keep the other form alone (a narrower result that looks valid).
   if (is_empty(natural) || is_empty(value)) return Interval::empty();
   const Interval both = intersect(natural, value);
   // Both enclose the same set, so they meet; an empty intersection can only come from a bug.
