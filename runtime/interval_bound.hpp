@@ -15,6 +15,9 @@ struct BoundSettings {
   int splits = 1;  // N_b, uniform sub-intervals
 };
 
+// Both bounders fail closed: an empty (NaN) enclosure of g on any piece, which only a NaN from a
+// kernel or the trajectory can give, makes the bound [-inf, inf] (upper bound +inf), so it proves
+// no limit; it is never merged away.
 struct Bound {
   Interval enclosure;     // contains g(s) for every s in [s0, s1]
   double worst_lo = 0.0;  // the sub-interval whose upper bound is the largest
@@ -32,7 +35,8 @@ class IntervalBounder {
 
   /// Best-first bisection on one function: stops when the guaranteed upper bound of max g over
   /// [s0, s1] is within TOL of a guaranteed lower bound of it (an enclosure at a point), when it
-  /// proves g <= LIMIT, or after MAX_EVALUATIONS. Returns the guaranteed upper bound.
+  /// proves g <= LIMIT, or after MAX_EVALUATIONS. Returns the guaranteed upper bound (+inf at
+  /// once when an enclosure of g on a piece, or at its midpoint, is empty).
   struct Adaptive {
     double upper = 0.0;  // max g <= upper, guaranteed
     double lower = 0.0;  // max g >= lower, guaranteed (a point value's lower bound)
