@@ -66,7 +66,8 @@ std::string chain_summary(const Model& m) {
     out += "\nlocked joints:\n";
     for (const LockedJoint& l : m.locked)
       out += "  " + l.name + " = " + format("%.6g", l.value) + " rad (" + l.reason +
-             (l.on_chain ? ", on the chain" : "") + ")\n";
+             (l.on_chain ? ", on the chain" : "") +
+             (l.out_of_range ? ", outside its range: --allow-out-of-range-locks" : "") + ")\n";
   }
   out += "\nbodies (links lumped, fixed joints merged: " + std::to_string(m.merged_fixed.size()) +
          "):\n";
@@ -98,8 +99,11 @@ nlohmann::json chain_json(const Model& m) {
   }
   nlohmann::json locked = nlohmann::json::array();
   for (const LockedJoint& l : m.locked)
-    locked.push_back(
-        {{"name", l.name}, {"value", l.value}, {"on_chain", l.on_chain}, {"reason", l.reason}});
+    locked.push_back({{"name", l.name},
+                      {"value", l.value},
+                      {"on_chain", l.on_chain},
+                      {"reason", l.reason},
+                      {"out_of_range", l.out_of_range}});
   nlohmann::json bodies = nlohmann::json::array();
   for (const Body& b : m.bodies)
     bodies.push_back({{"mass", b.mass},

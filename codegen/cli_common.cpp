@@ -29,6 +29,9 @@ void ChainArgs::add_to(CLI::App& command) {
   command.add_option("--plane", plane, "keep only the chain joints whose axis is the root y axis")
       ->check(CLI::IsMember({"sagittal"}));
   command.add_option("--lock", locks, "lock a joint at a value: JOINT=RAD (or metres); repeatable");
+  command.add_flag("--allow-out-of-range-locks", allow_out_of_range_locks,
+                   "hold joints outside their URDF <limit> range (a posture the robot cannot "
+                   "take); refused otherwise");
 }
 
 ChainOptions ChainArgs::options() const {
@@ -36,6 +39,7 @@ ChainOptions ChainArgs::options() const {
   o.root = root;
   o.tip = tip;
   o.sagittal = plane == "sagittal";
+  o.allow_out_of_range_locks = allow_out_of_range_locks;
   for (const std::string& lock : locks) {
     const size_t eq = lock.find('=');
     double value = 0.0;

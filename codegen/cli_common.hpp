@@ -15,6 +15,7 @@ namespace safemotion {
 struct ChainArgs {
   std::string urdf, root, tip, plane;
   std::vector<std::string> locks;
+  bool allow_out_of_range_locks = false;
 
   void add_to(CLI::App& command);
   ChainOptions options() const;  // throws UserError for a malformed --lock

@@ -1,6 +1,7 @@
 #include "frontend/chain_builder.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <deque>
 #include <map>
@@ -74,6 +75,13 @@ Transform<double> joint_transform(const urdf::Joint& joint, double value) {
 bool in_sagittal_plane(bool prismatic, const Vec3<double>& axis_in_root) {
   if (prismatic) return std::fabs(axis_in_root[1]) < 1e-9;
   return std::fabs(axis_in_root[0]) < 1e-9 && std::fabs(axis_in_root[2]) < 1e-9;
+}
+
+/// The shortest text that reads back as V, so a value just outside a limit does not print as it.
+std::string exact_text(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 std::string list_names(const std::vector<std::string>& names) {
@@ -170,24 +178,30 @@ class ChainBuilder {
     }
   }
 
+  /// The file and element a message about the lock of joint NAME names: the URDF and the flag
+  /// on the command line, or the problem or trajectory file and its key.
+  std::pair<std::string, std::string> lock_element(const std::string& name) const {
+    if (options_.locks_file.empty()) return {urdf_.path, "--lock " + name};
+    return {options_.locks_file, "model.locks." + name};
+  }
+
   void read_locks() {
     for (const auto& [name, value] : options_.locks) {
+      const auto [file, element] = lock_element(name);
       const auto joint = model_.getJoint(name);
       if (!joint) {
         std::vector<std::string> names;
         for (const auto& [n, j] : model_.joints_)
           if (is_moving_type(j->type)) names.push_back(n);
-        throw UserError(describe(
-            urdf_.path, "--lock " + name, "a moving joint of robot '" + model_.getName() + "'",
-            "no joint named '" + name + "'", "moving joints are " + list_names(names)));
+        throw UserError(
+            describe(file, element, "a moving joint of robot '" + model_.getName() + "'",
+                     "no joint named '" + name + "'", "moving joints are " + list_names(names)));
       }
       if (!is_moving_type(joint->type))
-        throw UserError(describe(urdf_.path, "--lock " + name,
-                                 "a revolute, continuous or prismatic joint",
+        throw UserError(describe(file, element, "a revolute, continuous or prismatic joint",
                                  "a " + type_name(joint->type) + " joint"));
       if (!std::isfinite(value))
-        throw UserError(
-            describe(urdf_.path, "--lock " + name, "a finite value", "a non-finite value"));
+        throw UserError(describe(file, element, "a finite value", "a non-finite value"));
       lock_value_[name] = value;
       lock_reason_[name] = "--lock";
     }
@@ -250,6 +264,48 @@ class ChainBuilder {
       return j.mimic->multiplier * held_value(*master, depth + 1) + j.mimic->offset;
     }
     return 0.0;
+  }
+
+  /// Whether VALUE, at which joint J is held, lies outside J's URDF <limit>. Unless the user
+  /// allowed it, that is an error: the bodies would be lumped in a posture the robot cannot take,
+  /// so the certified dynamics would not be the robot's. REASON says who chose the value.
+  bool out_of_range(const urdf::Joint& j, double value, const std::string& reason) const {
+    if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::PRISMATIC) return false;
+    if (!j.limits || (j.limits->lower <= value && value <= j.limits->upper)) return false;
+    if (options_.allow_out_of_range_locks) return true;
+    const std::string range =
+        "[" + exact_text(j.limits->lower) + ", " + exact_text(j.limits->upper) + "]";
+    const std::string unit = j.type == urdf::Joint::PRISMATIC ? " m" : " rad";
+    auto expected = [&](const std::string& file) {
+      return "a value within the joint's range " + range + unit +
+             (file == urdf_.path ? " (its <limit>)" : " (its <limit> in " + urdf_.path + ")");
+    };
+    const std::string opt_in =
+        "--allow-out-of-range-locks computes the dynamics of that posture anyway";
+    if (reason == "--lock") {
+      const auto [file, element] = lock_element(j.name);
+      throw UserError(describe(file, element, expected(file), exact_text(value),
+                               "lock it within " + range + "; " + opt_in));
+    }
+    const bool command_line = options_.locks_file.empty();
+    std::string why, lock_what = j.name;
+    if (reason == "--plane sagittal") {
+      why = std::string(" (") + (command_line ? "--plane sagittal" : "model.plane sagittal") +
+            " holds the chain joints that leave the sagittal plane at 0)";
+    } else if (reason == "off-chain mimic") {
+      why = " (its <mimic> of '" + j.mimic->joint_name + "': " + exact_text(j.mimic->multiplier) +
+            " * that joint + " + exact_text(j.mimic->offset) + ")";
+      lock_what = j.mimic->joint_name + " or " + j.name;
+    } else {
+      why = " (a joint off the chain is held at 0 unless locked; the robot is never at 0 there)";
+    }
+    const std::string lock_it =
+        command_line ? "--lock " + j.name + "=VALUE" : "model.locks." + j.name + ": VALUE";
+    throw UserError(describe(
+        urdf_.path, "joint '" + j.name + "'", expected(urdf_.path), exact_text(value) + why,
+        (lock_what == j.name ? "lock it within " + range
+                             : "lock " + lock_what + " so that " + j.name + " is within " + range) +
+            " (e.g. " + lock_it + "); " + opt_in));
   }
 
   struct Visit {
@@ -321,11 +377,11 @@ class ChainBuilder {
     if (j.type == urdf::Joint::FIXED) {
       merged_fixed_.push_back(j.name);
     } else {
-      auto reason = lock_reason_.find(j.name);
-      locked_.push_back({j.name, value, reversed_.count(j.name) > 0,
-                         reason != lock_reason_.end()
-                             ? reason->second
-                             : (j.mimic ? "off-chain mimic" : "off-chain")});
+      const auto given = lock_reason_.find(j.name);
+      const std::string reason =
+          given != lock_reason_.end() ? given->second : (j.mimic ? "off-chain mimic" : "off-chain");
+      locked_.push_back(
+          {j.name, value, reversed_.count(j.name) > 0, reason, out_of_range(j, value, reason)});
     }
     const Transform<double> x = joint_transform(j, value);
     return {next, from.body, from.body_T_link * (backwards ? inverse(x) : x)};

@@ -44,14 +44,22 @@ struct Body {
 struct LockedJoint {
   std::string name;
   double value = 0.0;
-  bool on_chain = false;  // locked on the root-tip path (else: off-chain, held at value)
-  std::string reason;     // "--lock", "--plane sagittal" or "off-chain"
+  bool on_chain = false;      // locked on the root-tip path (else: off-chain, held at value)
+  std::string reason;         // "--lock", "--plane sagittal", "off-chain" or "off-chain mimic"
+  bool out_of_range = false;  // outside the URDF <limit> (only with --allow-out-of-range-locks)
 };
 
 struct ChainOptions {
   std::string root, tip;
   bool sagittal = false;                              // --plane sagittal
   std::vector<std::pair<std::string, double>> locks;  // --lock NAME=VALUE, in command-line order
+  /// Where `locks` were written, for messages: empty for the command line (--lock NAME), else
+  /// the problem or trajectory file whose model.locks holds them. (The braces keep the older
+  /// four-member aggregate initialisations free of -Wmissing-field-initializers.)
+  std::string locks_file{};
+  /// --allow-out-of-range-locks: hold a joint outside its URDF <limit> range anyway. Off, that is
+  /// a user error: the lumped dynamics would be those of a posture the robot cannot take.
+  bool allow_out_of_range_locks = false;
 };
 
 struct Model {
