@@ -514,6 +514,7 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   Problem p;
   p.source = source;
   p.model = parse_model(r, top.require("model", "a mapping with urdf, root and tip"), base_dir);
+  p.model.source = source;
   if (const Value* v = top.find("trajectory")) parse_trajectory(r, *v, p);
   if (const Value* v = top.find("boundary")) {
     const Block b(r, *v, {"start", "end"});

@@ -25,7 +25,8 @@
 //   "step.yaml:12:11: duration: expected [min, max] with 0 < min < max (seconds), got [2, 1]"
 //   "step.yaml:20:3: discretisation.splts: unknown key; hint: did you mean splits?"
 // Checks that need the built model (joint names in `locks` and `limits` exist in the chain,
-// zmp.y only for a 3-D chain, limits merged with the URDF's) are the caller's.
+// each lock within its joint's URDF range unless --allow-out-of-range-locks, zmp.y only for a
+// 3-D chain, limits merged with the URDF's) are the caller's.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

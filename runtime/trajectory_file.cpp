@@ -221,6 +221,8 @@ ChainOptions chain_options(const ModelReference& model) {
   options.tip = model.tip;
   options.sagittal = model.plane == "sagittal";
   options.locks = model.locks;
+  options.locks_file = model.source;
+  options.allow_out_of_range_locks = model.allow_out_of_range_locks;
   return options;
 }
 
@@ -232,6 +234,7 @@ TrajectoryDocument parse_trajectory(const Json& doc, const std::string& source) 
     val.fail("format", std::string("\"") + kTrajectoryFormat + "\"", describe_value(format));
   }
   ModelReference model = parse_model(val, val.member(doc, "", "model"));
+  model.source = source;
   const double duration = val.number(val.member(doc, "", "duration"), "duration");
   if (!(duration > 0.0)) val.fail("duration", "a duration > 0 (seconds)", number_text(duration));
   Trajectory trajectory =

@@ -41,9 +41,13 @@ struct ModelReference {
   std::string plane = "none";                         // "sagittal" or "none"
   std::vector<std::pair<std::string, double>> locks;  // --lock NAME=VALUE, in file order
   std::vector<std::string> joints;                    // chain order, URDF names
+  // Not stored in the file: where it was read from, and this run's choice.
+  std::string source;                     // the problem or trajectory file, for messages
+  bool allow_out_of_range_locks = false;  // --allow-out-of-range-locks
 };
 
-/// The chain options (root, tip, --plane, --lock) that rebuild the model.
+/// The chain options (root, tip, --plane, --lock, --allow-out-of-range-locks) that rebuild the
+/// model; lock errors name `source` and its model.locks.
 ChainOptions chain_options(const ModelReference& model);
 
 struct TrajectoryDocument {

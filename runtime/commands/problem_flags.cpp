@@ -32,6 +32,13 @@ void ProblemFlags::add_to(CLI::App& command) {
       ->check(CLI::PositiveNumber);
   command.add_option_function<std::uint64_t>(
       "--seed", [this](const std::uint64_t& v) { seed = v; }, "random initial guess");
+  add_allow_out_of_range_locks(command, allow_out_of_range_locks);
+}
+
+void add_allow_out_of_range_locks(CLI::App& command, bool& allow) {
+  command.add_flag("--allow-out-of-range-locks", allow,
+                   "hold joints of model.locks outside their URDF <limit> range (a posture the "
+                   "robot cannot take); refused otherwise");
 }
 
 Problem ProblemFlags::read() const {
@@ -49,6 +56,7 @@ Problem ProblemFlags::read() const {
   if (max_iterations > 0) p.solver.max_iterations = max_iterations;
   if (restarts >= 0) p.solver.restarts = restarts;
   if (seed) p.seed = *seed;
+  p.model.allow_out_of_range_locks = allow_out_of_range_locks;
   if (!duration.empty()) {
     if (!(duration[0] < duration[1])) {
       char got[64];

@@ -19,11 +19,16 @@ struct ProblemFlags {
   double tol = -1, margin = -1;
   std::optional<std::uint64_t> seed;
   std::vector<double> duration;  // --duration MIN,MAX
+  bool allow_out_of_range_locks = false;
 
   /// Registers PROBLEM and the override flags on COMMAND.
   void add_to(CLI::App& command);
   /// Reads the problem file and applies the flags given on the command line.
   Problem read() const;
 };
+
+/// --allow-out-of-range-locks on COMMAND (also on the commands that read a trajectory file): a
+/// model.locks value outside the joint's URDF <limit> is otherwise a user error.
+void add_allow_out_of_range_locks(CLI::App& command, bool& allow);
 
 }  // namespace safemotion

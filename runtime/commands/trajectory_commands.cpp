@@ -6,6 +6,7 @@
 
 #include "frontend/errors.hpp"
 #include "runtime/commands/command.hpp"
+#include "runtime/commands/problem_flags.hpp"
 #include "runtime/kernel_set.hpp"
 #include "runtime/planner/certify.hpp"
 #include "runtime/planner/setup.hpp"
@@ -20,8 +21,9 @@ struct LoadedTrajectory {
   std::vector<Constraint> constraints;
 };
 
-LoadedTrajectory load(const std::string& file) {
+LoadedTrajectory load(const std::string& file, bool allow_out_of_range_locks) {
   TrajectoryDocument doc = read_trajectory_file(file);
+  doc.model.allow_out_of_range_locks = allow_out_of_range_locks;
   const std::string dir = std::filesystem::path(file).parent_path().string();
   ModelWithKernels mk =
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
@@ -35,6 +37,7 @@ Command add_eval_command(CLI::App& app) {
   struct Flags {
     std::string file;
     double s = 0.0;
+    bool allow_out_of_range_locks = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand(
@@ -43,8 +46,9 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_option("--s", f->s, "normalised time in [0, 1]")
       ->required()
       ->check(CLI::Range(0.0, 1.0));
+  add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
-            const LoadedTrajectory t = load(f->file);
+            const LoadedTrajectory t = load(f->file, f->allow_out_of_range_locks);
             std::cout << evaluate_report(t.mk, t.doc.trajectory, t.constraints, f->s).dump(2)
                       << "\n";
             return 0;
@@ -56,6 +60,7 @@ Command add_bound_command(CLI::App& app) {
     std::string file, form = "natural";
     double from = 0.0, to = 1.0, tol = -1.0;
     int splits = 1, order = 2;
+    bool allow_out_of_range_locks = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand(
@@ -75,11 +80,12 @@ Command add_bound_command(CLI::App& app) {
       ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--tol", f->tol,
                   "adaptive bisection: stop when each constraint's bound is within TOL of its max");
+  add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
             if (f->to < f->from)
               throw UserError("--to " + std::to_string(f->to) + ": expected >= --from " +
                               std::to_string(f->from));
-            const LoadedTrajectory t = load(f->file);
+            const LoadedTrajectory t = load(f->file, f->allow_out_of_range_locks);
             BoundSettings settings;
             settings.form = parse_form(f->form);
             settings.order = f->order;
@@ -96,14 +102,16 @@ Command add_verify_command(CLI::App& app) {
   struct Flags {
     std::string file;
     int samples = 100000;
+    bool allow_out_of_range_locks = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd =
       app.add_subcommand("verify", "dense sampling and guaranteed bounds (exit 0 iff safe)");
   cmd->add_option("TRAJ", f->file, "trajectory file (JSON)")->required();
   cmd->add_option("--samples", f->samples, "dense samples")->check(CLI::Range(2, 1 << 28));
+  add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
-            const LoadedTrajectory t = load(f->file);
+            const LoadedTrajectory t = load(f->file, f->allow_out_of_range_locks);
             const planner::Verification v =
                 planner::verify_trajectory(t.doc, t.mk, f->file, f->samples);
             std::cout << v.report.dump(2) << "\n";
