@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -18,8 +19,6 @@ using Json = nlohmann::ordered_json;
 
 // Degrees above this are refused on reading (no trajectory needs them).
 constexpr int kMaxDegree = 20;
-// Interior knots must equal j/N to within this.
-constexpr double kKnotTolerance = 1e-12;
 
 std::string short_text(const Json& v) {
   std::string s = v.dump();
@@ -45,6 +44,13 @@ std::string describe_value(const Json& v) {
 }
 
 std::string number_text(double x) { return Json(x).dump(); }
+
+// 17 significant digits: two doubles that differ print differently, even one ulp apart.
+std::string digits17(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
 
 class Validator {
  public:
@@ -159,14 +165,18 @@ void check_knots(const Validator& val, const Json& knots, const BSpline& basis) 
                number_text(t[b]));
     }
   }
+  // The certificate is computed for the exact rational knots j/N, so a stored knot that is not
+  // the double nearest j/N (IEEE division is correctly rounded) describes another spline.
   for (int j = 1; j < spans; ++j) {
     const std::size_t i = static_cast<std::size_t>(p + j);
-    const double exact = static_cast<double>(j) / spans;
-    if (!(std::fabs(t[i] - exact) <= kKnotTolerance)) {
+    const double nearest = static_cast<double>(j) / static_cast<double>(spans);
+    if (t[i] != nearest) {
       val.fail("spline.knots[" + std::to_string(i) + "]",
-               "the uniform knot " + std::to_string(j) + "/" + std::to_string(spans) + " = " +
-                   number_text(exact),
-               number_text(t[i]), "safemotion splines are clamped and uniform");
+               "the uniform knot " + std::to_string(j) + "/" + std::to_string(spans) +
+                   " stored as the double nearest it, " + digits17(nearest),
+               digits17(t[i]),
+               "safemotion splines are clamped and uniform, and certified for the exact knots "
+               "j/N; write the knots as safeplan does (double(j) / double(N))");
     }
   }
 }

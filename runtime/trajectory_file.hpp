@@ -15,10 +15,10 @@
 //
 // Reading validates everything and reports a UserError naming the file and the key, e.g.
 //   "traj.json: spline.knots: expected a clamped knot vector of 8 values, got 7".
-// The knots must be the clamped uniform vector: interior knot j equal to j/N within 1e-12 (the
-// exact rationals j/N are used for computation; the file holds their nearest doubles, which is
-// what writing produces). Writing is atomic (a temporary file in the same directory, then
-// rename) and numbers round-trip exactly.
+// The knots must be the clamped uniform vector: the end knots exactly 0 and 1, and interior knot
+// j exactly the double nearest j/N (the exact rationals j/N are used for computation, so the
+// file must name them unambiguously; writing produces exactly these doubles). Writing is atomic
+// (a temporary file in the same directory, then rename) and numbers round-trip exactly.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,46 @@ TEST_F(TrajectoryFile, WriteFailureIsAUserErrorAndLeavesNothing) {
   std::ofstream(target) << "old";
   write_trajectory_file(target, sample_document());
   EXPECT_NO_THROW(read_trajectory_file(target));
+}
+
+// The certificate is computed for the exact knots j/N, so a stored knot must be exactly the
+// double nearest j/N. What the planner writes (BSpline::knots, printed by nlohmann, which
+// round-trips doubles) reads back for every span count up to 24; the same knot one ulp either
+// way, or 1e-13 off, is refused, the message giving the expected double in 17 digits.
+TEST_F(TrajectoryFile, KnotsMustBeTheDoublesNearestJOverN) {
+  const int p = 3;
+  for (int spans = 1; spans <= 24; ++spans) {
+    SCOPED_TRACE("N = " + std::to_string(spans));
+    const int n = spans + p;
+    TrajectoryDocument doc = sample_document();
+    doc.trajectory = Trajectory(BSpline(p, n), 1.0,
+                                std::vector<std::vector<double>>(2, std::vector<double>(n, 0.1)));
+    const Json planned = Json::parse(to_json(doc).dump(2));
+    ASSERT_NO_THROW(parse_trajectory(planned, "planned.json"));
+    for (int j = 1; j < spans; ++j) {
+      const std::size_t i = static_cast<std::size_t>(p + j);
+      const double nearest = static_cast<double>(j) / spans;
+      char digits[32];
+      std::snprintf(digits, sizeof digits, "%.17g", nearest);
+      const double inf = std::numeric_limits<double>::infinity();
+      for (const double moved :
+           {std::nextafter(nearest, -inf), std::nextafter(nearest, inf), nearest + 1e-13}) {
+        Json bad = planned;
+        bad["spline"]["knots"][i] = moved;
+        try {
+          parse_trajectory(bad, "bad.json");
+          ADD_FAILURE() << "knot " << i << " = " << moved << " accepted";
+        } catch (const UserError& e) {
+          const std::string msg = e.what();
+          const std::string key = "bad.json: spline.knots[" + std::to_string(i) + "]: expected ";
+          EXPECT_EQ(msg.rfind(key, 0), 0u) << msg;
+          EXPECT_NE(msg.find(std::to_string(j) + "/" + std::to_string(spans)), std::string::npos)
+              << msg;
+          EXPECT_NE(msg.find(digits), std::string::npos) << msg;
+        }
+      }
+    }
+  }
 }
 
 struct BadCase {
