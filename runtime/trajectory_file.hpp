@@ -15,10 +15,10 @@
 //
 // Reading validates everything and reports a UserError naming the file and the key, e.g.
 //   "traj.json: spline.knots: expected a clamped knot vector of 8 values, got 7".
-// The knots must be the clamped uniform vector: interior knot j equal to j/N within 1e-12 (the
-// exact rationals j/N are used for computation; the file holds their nearest doubles, which is
-// what writing produces). Writing is atomic (a temporary file in the same directory, then
-// rename) and numbers round-trip exactly.
+// The knots must be the clamped uniform vector: the end knots exactly 0 and 1, and interior knot
+// j exactly the double nearest j/N (the exact rationals j/N are used for computation, so the
+// file must name them unambiguously; writing produces exactly these doubles). Writing is atomic
+// (a temporary file in the same directory, then rename) and numbers round-trip exactly.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -41,9 +41,13 @@ struct ModelReference {
   std::string plane = "none";                         // "sagittal" or "none"
   std::vector<std::pair<std::string, double>> locks;  // --lock NAME=VALUE, in file order
   std::vector<std::string> joints;                    // chain order, URDF names
+  // Not stored in the file: where it was read from, and this run's choice.
+  std::string source;                     // the problem or trajectory file, for messages
+  bool allow_out_of_range_locks = false;  // --allow-out-of-range-locks
 };
 
-/// The chain options (root, tip, --plane, --lock) that rebuild the model.
+/// The chain options (root, tip, --plane, --lock, --allow-out-of-range-locks) that rebuild the
+/// model; lock errors name `source` and its model.locks.
 ChainOptions chain_options(const ModelReference& model);
 
 struct TrajectoryDocument {

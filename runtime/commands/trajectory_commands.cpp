@@ -9,6 +9,7 @@
 #include "codegen/model_hash.hpp"
 #include "frontend/errors.hpp"
 #include "runtime/commands/command.hpp"
+#include "runtime/commands/problem_flags.hpp"
 #include "runtime/kernel_set.hpp"
 #include "runtime/planner/certify.hpp"
 #include "runtime/planner/integrity.hpp"
@@ -25,8 +26,9 @@ struct LoadedTrajectory {
   std::vector<Constraint> constraints;
 };
 
-LoadedTrajectory load(const std::string& file) {
+LoadedTrajectory load(const std::string& file, bool allow_out_of_range_locks) {
   TrajectoryDocument doc = read_trajectory_file(file);
+  doc.model.allow_out_of_range_locks = allow_out_of_range_locks;
   const std::string dir = std::filesystem::path(file).parent_path().string();
   ModelWithKernels mk =
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
@@ -40,6 +42,7 @@ Command add_eval_command(CLI::App& app) {
   struct Flags {
     std::string file;
     double s = 0.0;
+    bool allow_out_of_range_locks = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand(
@@ -48,8 +51,9 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_option("--s", f->s, "normalised time in [0, 1]")
       ->required()
       ->check(CLI::Range(0.0, 1.0));
+  add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
-            const LoadedTrajectory t = load(f->file);
+            const LoadedTrajectory t = load(f->file, f->allow_out_of_range_locks);
             std::cout << evaluate_report(t.mk, t.doc.trajectory, t.constraints, f->s).dump(2)
                       << "\n";
             return 0;
@@ -61,6 +65,7 @@ Command add_bound_command(CLI::App& app) {
     std::string file, form = "natural";
     double from = 0.0, to = 1.0, tol = -1.0;
     int splits = 1, order = 2;
+    bool allow_out_of_range_locks = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand(
@@ -80,11 +85,12 @@ Command add_bound_command(CLI::App& app) {
       ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--tol", f->tol,
                   "adaptive bisection: stop when each constraint's bound is within TOL of its max");
+  add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
             if (f->to < f->from)
               throw UserError("--to " + std::to_string(f->to) + ": expected >= --from " +
                               std::to_string(f->from));
-            const LoadedTrajectory t = load(f->file);
+            const LoadedTrajectory t = load(f->file, f->allow_out_of_range_locks);
             BoundSettings settings;
             settings.form = parse_form(f->form);
             settings.order = f->order;
@@ -101,6 +107,7 @@ Command add_verify_command(CLI::App& app) {
   struct Flags {
     std::string file, problem;
     int samples = 100000;
+    bool allow_out_of_range_locks = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd =
@@ -110,8 +117,10 @@ Command add_verify_command(CLI::App& app) {
   cmd->add_option("--problem", f->problem,
                   "check the constraints of this problem file (one you trust) instead of those "
                   "the trajectory states");
+  add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
-            const TrajectoryDocument doc = read_trajectory_file(f->file);
+            TrajectoryDocument doc = read_trajectory_file(f->file);
+            doc.model.allow_out_of_range_locks = f->allow_out_of_range_locks;
             const std::string dir = std::filesystem::path(f->file).parent_path().string();
             Model model = load_chain_model(doc.model, dir.empty() ? "." : dir, f->file);
             // A certificate made for another model is void: say so before any kernel is
