@@ -13,6 +13,7 @@ add_library(safemotion_codegen
   interpreter.cpp
   sha256.cpp
   model_hash.cpp
+  text_escape.cpp
   generate.cpp
   emit/kernel_source.cpp
   emit/header_emitter.cpp

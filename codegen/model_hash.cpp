@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "codegen/sha256.hpp"
+#include "codegen/text_escape.hpp"
 
 namespace safemotion::codegen {
 namespace {
@@ -10,19 +11,7 @@ namespace {
 /// NAME in double quotes, with '"', '\', control bytes and bytes above 0x7e as \xHH: names come
 /// from the URDF and may hold spaces, quotes or newlines, and must not be able to pass for the
 /// fields that follow them (two different models must never write the same text).
-std::string quoted(const std::string& name) {
-  std::string s = "\"";
-  for (unsigned char c : name) {
-    if (c == '"' || c == '\\' || c < 0x20 || c > 0x7e) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      s += buf;
-    } else {
-      s += static_cast<char>(c);
-    }
-  }
-  return s + "\"";
-}
+std::string quoted(const std::string& name) { return "\"" + hex_escaped(name, "\"\\") + "\""; }
 
 void put(std::string& s, double v) {
   char buf[40];

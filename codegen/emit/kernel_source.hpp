@@ -1,5 +1,7 @@
 // What every emitter needs to know besides the instruction list: the kernel's name, the banner
-// that ties the file to its input, and the joint names to put in comments.
+// that ties the file to its input, and the joint names to put in comments. Names and the command
+// line are kept as given; every comment writes them through comment_text()
+// (codegen/text_escape.hpp), so no name can end a comment or splice the next line into it.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +22,8 @@ struct KernelSource {
   const Program* program = nullptr;
 };
 
-/// The file's opening comment: what it is, from what, by what, and how to regenerate it.
+/// The file's opening comment: what it is, from what, by what, and how to regenerate it (the
+/// kernel name and the command line through comment_text()).
 std::string banner(const KernelSource& k, const std::string& what);
 
 /// An exact C++ literal for V (hexadecimal floating point), e.g. "0x1.8p+1", "-0x1p-3".
@@ -39,10 +42,10 @@ inline constexpr std::size_t kLiteralPieceBytes = 80;
 /// -pedantic warns above that), whatever the length of TEXT.
 std::string string_literal_lines(const std::string& text, const std::string& indent);
 
-/// "q[2] l_hip_pitch": an input slot's meaning.
+/// "q[2] l_hip_pitch": an input slot's meaning, the joint name through comment_text().
 std::string input_comment(const KernelSource& k, int input);
 
-/// "torque[2] l_hip_pitch", "zmp[0]": an output's meaning.
+/// "torque[2] l_hip_pitch", "zmp[0]": an output's meaning, the joint name through comment_text().
 std::string output_comment(const KernelSource& k, int output);
 
 /// Replaces {a}, {b} and {r} in a table spelling.
