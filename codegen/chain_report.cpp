@@ -5,6 +5,7 @@
 #include <map>
 
 #include "codegen/interpreter.hpp"
+#include "codegen/text_escape.hpp"
 
 namespace safemotion {
 namespace {
@@ -29,16 +30,19 @@ std::string axis_text(const Vec3<double>& a) {
 
 nlohmann::json vec_json(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
 
+/// NAME for the human summary.
+std::string shown(const std::string& name) { return codegen::hex_escaped(name, "\\"); }
+
 }  // namespace
 
 std::string chain_summary(const Model& m) {
   std::string out;
-  out += "robot '" + m.robot_name + "' from " + m.urdf_path + "\n";
-  out += "chain " + m.options.root + " -> " + m.options.tip + ": " + std::to_string(m.nq()) +
-         " moving joints" + (m.planar ? " (sagittal: every axis along the root y axis)" : "") +
-         "\n";
+  out += "robot '" + shown(m.robot_name) + "' from " + shown(m.urdf_path) + "\n";
+  out += "chain " + shown(m.options.root) + " -> " + shown(m.options.tip) + ": " +
+         std::to_string(m.nq()) + " moving joints" +
+         (m.planar ? " (sagittal: every axis along the root y axis)" : "") + "\n";
   out += format("total mass %.4f kg; ", m.total_mass()) +
-         format("gravity %.5g m/s^2 along -z of ", m.gravity) + m.options.root + "\n\n";
+         format("gravity %.5g m/s^2 along -z of ", m.gravity) + shown(m.options.root) + "\n\n";
   char line[256];
   std::snprintf(line, sizeof line, "  %-2s %-18s %-10s %-4s %-7s %-20s %-8s %-8s %-9s\n", "#",
                 "joint", "type", "dir", "axis", "position limits deg", "vel", "effort", "moves kg");
@@ -54,7 +58,7 @@ std::string chain_summary(const Model& m) {
       limits = buf;
     }
     std::snprintf(line, sizeof line, "  %-2d %-18s %-10s %-4s %-7s %-20s %-8.3g %-8.3g %-9.4f\n",
-                  i + 1, j.name.c_str(), j.urdf_type.c_str(), j.reversed ? "rev" : "fwd",
+                  i + 1, shown(j.name).c_str(), j.urdf_type.c_str(), j.reversed ? "rev" : "fwd",
                   axis_text(j.axis_in_root).c_str(), limits.c_str(), j.limits.velocity,
                   j.limits.effort, j.mass_moved);
     out += line;
@@ -65,17 +69,18 @@ std::string chain_summary(const Model& m) {
   if (!m.locked.empty()) {
     out += "\nlocked joints:\n";
     for (const LockedJoint& l : m.locked)
-      out += "  " + l.name + " = " + format("%.6g", l.value) + " rad (" + l.reason +
+      out += "  " + shown(l.name) + " = " + format("%.6g", l.value) + " rad (" + l.reason +
              (l.on_chain ? ", on the chain" : "") + ")\n";
   }
   out += "\nbodies (links lumped, fixed joints merged: " + std::to_string(m.merged_fixed.size()) +
          "):\n";
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     std::string links;
-    for (const std::string& l : m.bodies[b].links) links += (links.empty() ? "" : ", ") + l;
-    out += "  " + std::to_string(b) +
-           (b == 0 ? " (root, fixed to the ground)" : " (after " + m.joints[b - 1].name + ")") +
-           format(": %.4f kg: ", m.bodies[b].mass) + links + "\n";
+    for (const std::string& l : m.bodies[b].links) links += (links.empty() ? "" : ", ") + shown(l);
+    out +=
+        "  " + std::to_string(b) +
+        (b == 0 ? " (root, fixed to the ground)" : " (after " + shown(m.joints[b - 1].name) + ")") +
+        format(": %.4f kg: ", m.bodies[b].mass) + links + "\n";
   }
   return out;
 }
@@ -143,6 +148,10 @@ nlohmann::json evaluation_json(const Model& m, const codegen::Program& program,
           {"zmp", zmp},
           {"tip", {{"position", groups["tip_position"]}, {"rotation", groups["tip_rotation"]}}},
           {"energy_integrand", groups["energy"].at(0)}};
+}
+
+std::string json_text(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace safemotion

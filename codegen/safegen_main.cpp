@@ -104,16 +104,15 @@ int main(int argc, char** argv) {
     } else if (info->parsed()) {
       const Model model = load_model(info_args);
       if (json)
-        std::cout << chain_json(model).dump(2) << "\n";
+        std::cout << json_text(chain_json(model)) << "\n";
       else
         std::cout << chain_summary(model);
     } else {
       const Model model = load_model(eval_args);
       const codegen::Compiled compiled = codegen::compile(model);
-      std::cout << evaluation_json(model, compiled.program, state_vector(q, "--q", model),
-                                   state_vector(qd, "--qd", model),
-                                   state_vector(qdd, "--qdd", model))
-                       .dump(2)
+      std::cout << json_text(evaluation_json(model, compiled.program, state_vector(q, "--q", model),
+                                             state_vector(qd, "--qd", model),
+                                             state_vector(qdd, "--qdd", model)))
                 << "\n";
     }
     return 0;

@@ -1,5 +1,6 @@
 // manifest.json: what a runtime needs to use the kernels without reading them (joint names and
-// order, limits, input and output layout, sizes, entry points).
+// order, limits, input and output layout, sizes, entry points). Valid JSON for any name: bytes
+// that are not valid UTF-8 become U+FFFD.
 #pragma once
 
 #include <string>

@@ -60,7 +60,10 @@ std::string emit_manifest(const KernelSource& k, const Model& m) {
                                      {"files",
                                       {k.name + ".h", k.name + "_values.cpp",
                                        k.name + "_jacobian.cpp", k.name + "_interval.cpp"}}};
-  return manifest.dump(2) + "\n";
+  // urdfdom takes names as bytes, valid UTF-8 or not, and JSON text must be UTF-8: a byte that is
+  // not part of valid UTF-8 is written as U+FFFD (nlohmann would throw). The exact bytes are in
+  // the model text of the kernels (NAME_model_text()).
+  return manifest.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace safemotion::codegen
