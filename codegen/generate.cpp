@@ -15,6 +15,9 @@ namespace safemotion::codegen {
 
 std::vector<GeneratedFile> generate_kernels(const Model& model, const Compiled& compiled,
                                             const std::string& name, const std::string& command) {
+  // NAME is written unescaped into identifiers and #include lines; callers check it.
+  if (!is_identifier(name))
+    throw InternalError("generate_kernels: kernel name '" + name + "' is not a C identifier");
   KernelSource k;
   k.name = name;
   k.generator = kGeneratorVersion;

@@ -18,7 +18,10 @@ struct GeneratedFile {
   std::string text;
 };
 
-/// NAME.h, NAME_values.cpp, NAME_jacobian.cpp, NAME_interval.cpp and manifest.json.
+/// NAME.h, NAME_values.cpp, NAME_jacobian.cpp, NAME_interval.cpp and manifest.json. NAME must be
+/// a C identifier (InternalError otherwise); every other name, in MODEL or COMMAND, may
+/// hold any bytes: comments write them escaped (codegen/text_escape.hpp), the model text as
+/// escaped literals, the manifest as JSON strings.
 std::vector<GeneratedFile> generate_kernels(const Model& model, const Compiled& compiled,
                                             const std::string& name, const std::string& command);
 
