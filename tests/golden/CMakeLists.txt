@@ -73,3 +73,18 @@ if(CLANGXX_EXECUTABLE)
                    -I${PROJECT_SOURCE_DIR} -I${odd_name_dir} ${odd_name_dir}/odd_name_values.cpp)
   set_tests_properties(golden.model_text_pedantic_clang PROPERTIES LABELS golden)
 endif()
+
+# Names that would inject code if written raw into comments (tests/golden/hostile_names.urdf):
+# the kernels compile warning-free with trigraphs on, compute pendulum2's bits, and safegen
+# info / eval print valid output (check_hostile_names.sh).
+find_program(JQ_EXECUTABLE jq)
+if(JQ_EXECUTABLE)
+  add_test(NAME golden.hostile_names
+           COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_hostile_names.sh
+                   $<TARGET_FILE:safegen> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/hostile_names ${CMAKE_CXX_COMPILER}
+                   $<$<BOOL:${CLANGXX_EXECUTABLE}>:${CLANGXX_EXECUTABLE}>)
+  set_tests_properties(golden.hostile_names PROPERTIES TIMEOUT 300 LABELS golden)
+else()
+  message(WARNING "jq not found: golden.hostile_names is not run")
+endif()
