@@ -2,8 +2,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "codegen/model_hash.hpp"
+#include "codegen/text_escape.hpp"
 #include "frontend/chain_builder.hpp"
 #include "frontend/errors.hpp"
 
@@ -23,6 +25,17 @@ KernelChoice kernel_choice() {
   throw UserError(describe("environment", "SAFEMOTION_KERNELS", "auto, aot or jit", choice));
 }
 
+/// True when TEXT can be written to a JSON file and read back as the same bytes: nlohmann's
+/// strict dump, the one trajectory and report files are written with, refuses invalid UTF-8.
+bool json_exact(const std::string& text) {
+  try {
+    (void)nlohmann::json(text).dump();
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 void set_kernel_provider(KernelProvider provider) { installed_provider = provider; }
@@ -33,6 +46,14 @@ Model load_chain_model(const ModelReference& ref, const std::string& base_dir,
   const fs::path urdf =
       fs::path(ref.urdf).is_absolute() ? fs::path(ref.urdf) : fs::path(base_dir) / ref.urdf;
   Model model = build_chain(load_urdf(urdf.lexically_normal().string()), chain_options(ref));
+  // Joint names go into every trajectory and report file, which must read back as the same
+  // names; urdfdom accepts any bytes in a name.
+  for (const ChainJoint& j : model.joints)
+    if (!json_exact(j.name))
+      throw UserError(describe(model.urdf_path,
+                               "joint \"" + codegen::hex_escaped(j.name, "\"\\") + "\"",
+                               "a name in valid UTF-8", "bytes that are not UTF-8",
+                               "rename the joint: safeplan writes joint names into JSON files"));
   std::vector<std::string> names;
   for (const ChainJoint& j : model.joints) names.push_back(j.name);
   if (!ref.joints.empty() && names != ref.joints) {

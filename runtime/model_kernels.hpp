@@ -34,7 +34,8 @@ ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::s
                                          const std::vector<KernelSet>& available);
 
 /// The first half of load_model_with_kernels: the URDF loaded, the chain built and its joint
-/// names checked against the reference (cheap; no kernels looked up or compiled).
+/// names checked against the reference (cheap; no kernels looked up or compiled). A joint name
+/// that is not valid UTF-8 is a UserError: it could not be written to a JSON file exactly.
 Model load_chain_model(const ModelReference& ref, const std::string& base_dir,
                        const std::string& source);
 
