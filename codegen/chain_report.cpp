@@ -71,8 +71,7 @@ std::string chain_summary(const Model& m) {
     for (const LockedJoint& l : m.locked)
       out += "  " + shown(l.name) + " = " + format("%.6g", l.value) + " rad (" + l.reason +
              (l.on_chain ? ", on the chain" : "") +
-             (l.out_of_range ? ", outside its range: --allow-out-of-range-locks" : "") + ")
-";
+             (l.out_of_range ? ", outside its range: --allow-out-of-range-locks" : "") + ")\n";
   }
   out += "\nbodies (links lumped, fixed joints merged: " + std::to_string(m.merged_fixed.size()) +
          "):\n";
