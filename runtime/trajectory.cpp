@@ -1,5 +1,6 @@
 #include "runtime/trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -100,11 +101,37 @@ std::vector<int> mirror_permutation(const std::vector<std::string>& joints) {
   return mirror;
 }
 
-CyclicMap::CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_points)
-    : mode_(mode), mirror_(std::move(mirror)), n_(num_control_points) {
-  if (n_ < 2) {
-    throw std::invalid_argument("cyclic map: needs at least 2 control points per joint, got " +
-                                std::to_string(n_));
+const char* cyclic_name(CyclicMode mode) {
+  switch (mode) {
+    case CyclicMode::Mirror:
+      return "mirror";
+    case CyclicMode::Periodic:
+      return "periodic";
+    case CyclicMode::None:
+    default:
+      return "none";
+  }
+}
+
+int CyclicMap::minimum_control_points(CyclicMode mode, int rest_order) {
+  if (rest_order == 0 && mode != CyclicMode::Periodic) return 2;
+  const int start = 1 + rest_order;
+  const int end =
+      1 + (mode == CyclicMode::None ? rest_order
+                                    : std::max(rest_order, mode == CyclicMode::Periodic ? 1 : 0));
+  return start + end + 1;
+}
+
+CyclicMap::CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_points,
+                     int rest_order)
+    : mode_(mode), mirror_(std::move(mirror)), n_(num_control_points), rest_(rest_order) {
+  if (rest_ < 0 || rest_ > 2)
+    throw std::invalid_argument("cyclic map: the rest order must be 0, 1 or 2, got " +
+                                std::to_string(rest_));
+  const int minimum = minimum_control_points(mode_, rest_);
+  if (n_ < minimum) {
+    throw std::invalid_argument("cyclic map: needs at least " + std::to_string(minimum) +
+                                " control points per joint, got " + std::to_string(n_));
   }
   const int nj = num_joints();
   for (int i = 0; i < nj; ++i) {
@@ -113,14 +140,52 @@ CyclicMap::CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_p
       throw std::invalid_argument("cyclic map: the mirror is not an involution of the joints");
     }
   }
+  // Which control points each condition fixes: [1, r] from the start, [end_first, n-1] (or
+  // [end_first, n-2] under None, whose last point stays free) from the end.
+  const bool cyclic = mode_ != CyclicMode::None;
+  const int tied_end = cyclic ? std::max(rest_, mode_ == CyclicMode::Periodic ? 1 : 0) : rest_;
+  const int end_first = n_ - 1 - tied_end;
+  const int end_last = cyclic ? n_ - 1 : n_ - 2;
+  const auto fixed = [&](int j) {
+    return (j >= 1 && j <= rest_) || (j >= end_first && j <= end_last);
+  };
+  for (int j = 0; j < n_; ++j)
+    if (!fixed(j)) free_j_.push_back(j);
+  std::vector<int> slot(static_cast<std::size_t>(n_), -1);  // j -> position among the free
+  for (std::size_t f = 0; f < free_j_.size(); ++f)
+    slot[static_cast<std::size_t>(free_j_[f])] = static_cast<int>(f);
+  const auto param = [&](int joint, int j) {
+    return 1 + joint * num_free() + slot[static_cast<std::size_t>(j)];
+  };
+  terms_.assign(static_cast<std::size_t>(nj * n_), {});
+  for (int i = 0; i < nj; ++i) {
+    const int m = mirror_[static_cast<std::size_t>(i)];
+    for (int j = 0; j < n_; ++j) {
+      std::vector<Term>& t = terms_[static_cast<std::size_t>(i * n_ + j)];
+      if (!fixed(j)) {
+        t = {{param(i, j), 1.0}};
+      } else if (j <= rest_) {
+        t = {{param(i, 0), 1.0}};
+      } else if (!cyclic) {
+        t = {{param(i, n_ - 1), 1.0}};
+      } else if (j == n_ - 1 || rest_ > 0) {
+        t = {{param(m, 0), 1.0}};
+      } else {  // Periodic, j = n - 2: P[n-1] - P[n-2] = P[m][1] - P[m][0]
+        t = {{param(m, 0), 2.0}, {param(m, 1), -1.0}};
+      }
+    }
+  }
 }
 
 int CyclicMap::parameter_index(int joint, int j) const {
-  if (mode_ == CyclicMode::Mirror && j == n_ - 1) {
-    joint = mirror_[static_cast<std::size_t>(joint)];
-    j = 0;
-  }
-  return 1 + joint * num_free() + j;
+  const std::vector<Term>& t = terms(joint, j);
+  return t.size() == 1 && t[0].weight == 1.0 ? t[0].parameter : -1;
+}
+
+std::pair<int, int> CyclicMap::free_point(int k) const {
+  if (k < 1 || k >= num_parameters())
+    throw std::invalid_argument("cyclic map: no free control point " + std::to_string(k));
+  return {(k - 1) / num_free(), free_j_[static_cast<std::size_t>((k - 1) % num_free())]};
 }
 
 std::vector<std::vector<double>> CyclicMap::control_points(const std::vector<double>& x) const {
@@ -132,8 +197,9 @@ std::vector<std::vector<double>> CyclicMap::control_points(const std::vector<dou
                                      std::vector<double>(static_cast<std::size_t>(n_)));
   for (int i = 0; i < num_joints(); ++i) {
     for (int j = 0; j < n_; ++j) {
-      p[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
-          x[static_cast<std::size_t>(parameter_index(i, j))];
+      double v = 0.0;
+      for (const Term& t : terms(i, j)) v += t.weight * x[static_cast<std::size_t>(t.parameter)];
+      p[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = v;
     }
   }
   return p;
@@ -155,10 +221,9 @@ std::vector<double> CyclicMap::to_parameters(const Trajectory& trajectory) const
   }
   std::vector<double> x(static_cast<std::size_t>(num_parameters()));
   x[kDurationIndex] = trajectory.duration();
-  for (int i = 0; i < num_joints(); ++i) {
-    for (int j = 0; j < num_free(); ++j) {
-      x[static_cast<std::size_t>(parameter_index(i, j))] = trajectory.control_points(i)[j];
-    }
+  for (int k = 1; k < num_parameters(); ++k) {
+    const auto [i, j] = free_point(k);
+    x[static_cast<std::size_t>(k)] = trajectory.control_points(i)[static_cast<std::size_t>(j)];
   }
   return x;
 }
@@ -180,8 +245,9 @@ std::vector<double> CyclicMap::chain_gradient(const std::vector<std::vector<doub
   g[kDurationIndex] = df_dT;
   for (int i = 0; i < num_joints(); ++i) {
     for (int j = 0; j < n_; ++j) {
-      g[static_cast<std::size_t>(parameter_index(i, j))] +=
-          df_dp[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+      for (const Term& t : terms(i, j))
+        g[static_cast<std::size_t>(t.parameter)] +=
+            t.weight * df_dp[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
     }
   }
   return g;

@@ -9,6 +9,7 @@ add_executable(test_runtime
   test_bspline.cpp
   test_input_ranges.cpp
   test_trajectory.cpp
+  test_cyclic_map.cpp
   test_trajectory_file.cpp
   test_problem_file.cpp
   test_model_kernels.cpp
