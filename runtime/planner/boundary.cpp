@@ -265,7 +265,7 @@ BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, c
 
   // The end pose the cyclic condition implies, when the start pose is fully given.
   std::optional<Pose> implied;
-  if (problem.cyclic == CyclicMode::Mirror) {
+  if (problem.cyclic != CyclicMode::None) {
     bool complete = true;
     for (PoseComponent c : kAll)
       if ((!planar || in_plane(c)) && !target_of(problem.start, c)) complete = false;

@@ -11,11 +11,12 @@
 // Which equalities are kept:
 //  - a planar chain's tip y, roll and yaw are constant: a target for one of them is checked
 //    against that constant (UserError if it differs) and dropped;
-//  - with CyclicMode::Mirror the final posture is the initial one with the legs swapped. When the
-//    chain is left-right symmetric (checked numerically: pose(mirror(q)) = M pose(q)^-1 M for
-//    sample postures, M the reflection y -> -y), the final tip pose is M T0^-1 M for the initial
-//    tip pose T0; an end component that equals that image of a fully specified start pose is
-//    implied and dropped (otherwise its Jacobian row would repeat a start row's information).
+//  - with CyclicMode::Mirror or Periodic the final posture is the initial one with the legs
+//    swapped. When the chain is left-right symmetric (checked numerically: pose(mirror(q)) =
+//    M pose(q)^-1 M for sample postures, M the reflection y -> -y), the final tip pose is
+//    M T0^-1 M for the initial tip pose T0; an end component that equals that image of a fully
+//    specified start pose is implied and dropped (otherwise its Jacobian row would repeat a start
+//    row's information).
 #pragma once
 
 #include <string>

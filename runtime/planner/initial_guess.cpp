@@ -57,7 +57,7 @@ class PostureProjection {
       : k_(nlp.kernels()), spec_(nlp.spec()) {
     for (const PoseEquality& e : spec_.equalities)
       if (e.s == 0.0) start_.push_back(e);
-    mirrored_ = spec_.cyclic == CyclicMode::Mirror;
+    mirrored_ = spec_.cyclic != CyclicMode::None;
     if (problem.zmp_x) zmp_.push_back({0, 0.5 * (problem.zmp_x->first + problem.zmp_x->second)});
     if (problem.zmp_y && k_.layout.zmp_count > 1)
       zmp_.push_back({1, 0.5 * (problem.zmp_y->first + problem.zmp_y->second)});
@@ -186,16 +186,15 @@ std::vector<double> initial_guess(const PlannerNlp& nlp, const Model& model, con
       break;
     }
   }
-  const bool mirrored = map.mode() == CyclicMode::Mirror;
-  for (int i = 0; i < nj; ++i) {
+  const bool mirrored = map.mode() != CyclicMode::None;
+  for (int k = 1; k < nlp.num_variables(); ++k) {
+    const auto [i, j] = map.free_point(k);
     const double start = posture[static_cast<size_t>(i)];
     const double end =
         mirrored ? posture[static_cast<size_t>(map.mirror()[static_cast<size_t>(i)])] : start;
-    for (int j = 0; j < map.num_free(); ++j) {
-      const double blend = start + (end - start) * j / (n - 1);
-      const double noise = j == 0 ? 0.0 : kNoise * (2.0 * uniform(rng) - 1.0);
-      x[static_cast<size_t>(map.parameter_index(i, j))] = blend + noise;
-    }
+    const double blend = start + (end - start) * j / (n - 1);
+    const double noise = j == 0 ? 0.0 : kNoise * (2.0 * uniform(rng) - 1.0);
+    x[static_cast<size_t>(k)] = blend + noise;
   }
   return x;
 }

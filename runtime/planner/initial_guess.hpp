@@ -9,15 +9,16 @@
 //        - the start-pose equalities (so the initial posture is exactly where the swing foot
 //          must start), and
 //        - a centred static ZMP: zmp(c) + zmp(mirror(c)) = 2 * centre of the ZMP range, per
-//          axis with a range (under the cyclic mirror the end posture is mirror(c), so the start
+//          axis with a range (under mirror and periodic the end posture is mirror(c), so the start
 //          and end quasi-static ZMPs straddle the centre);
 //      the first attempt whose projection converges inside the joint limits is taken; if none
 //      does, the last attempt's random posture is used unprojected;
 //   3. noise: every free control point after the first of each joint, joint by joint in X
 //      order, gets U[-0.05, 0.05] rad.
-// Control points: P[i][j] = c_i + (j / (n - 1)) (c_mirror(i) - c_i) + noise, a blend from the
-// start posture to the mirrored end posture (P[i][0] = c_i exactly; under the mirror condition
-// P[i][n-1] = c_mirror(i) by construction). Without the mirror condition the blend is flat.
+// Free control points: P[i][j] = c_i + (j / (n - 1)) (c_mirror(i) - c_i) + noise, a blend from
+// the start posture to the mirrored end posture (P[i][0] = c_i exactly; under the mirror and
+// periodic conditions P[i][n-1] = c_mirror(i) by construction); the fixed ones follow from the
+// cyclic map (rest: P[i][1] = c_i, ...). Without a cyclic condition the blend is flat.
 #pragma once
 
 #include <cstdint>

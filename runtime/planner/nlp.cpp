@@ -49,7 +49,7 @@ PlannerNlp::PlannerNlp(const KernelSet& kernels, NlpSpec spec)
     : kernels_(kernels),
       spec_(std::move(spec)),
       basis_(spec_.degree, spec_.control_points),
-      map_(spec_.cyclic, spec_.mirror, spec_.control_points) {
+      map_(spec_.cyclic, spec_.mirror, spec_.control_points, spec_.rest_order) {
   if (map_.num_joints() != kernels_.joints)
     throw std::invalid_argument("planner: the mirror map has " + std::to_string(map_.num_joints()) +
                                 " joints, the kernels " + std::to_string(kernels_.joints));
@@ -99,7 +99,8 @@ void PlannerNlp::build_structure() {
   // monotone, so those are the spans from span_of(s0) to span_of(s1)).
   auto add_joint = [&](std::vector<bool>& cols, int i, double s0, double s1) {
     for (int j = basis_.span_of(s0); j <= basis_.span_of(s1) + p; ++j)
-      cols[static_cast<size_t>(map_.parameter_index(i, j))] = true;
+      for (const CyclicMap::Term& t : map_.terms(i, j))
+        cols[static_cast<size_t>(t.parameter)] = true;
   };
   auto row_columns = [&](const std::vector<int>& signals, double s0, double s1) {
     std::vector<bool> cols(static_cast<size_t>(nv), false);
@@ -150,13 +151,11 @@ void PlannerNlp::variable_bounds(std::vector<double>& lo, std::vector<double>& h
   lo[CyclicMap::kDurationIndex] = spec_.duration.first;
   hi[CyclicMap::kDurationIndex] = spec_.duration.second;
   if (spec_.control_point_bounds.empty()) return;
-  for (int i = 0; i < map_.num_joints(); ++i)
-    for (int j = 0; j < map_.num_free(); ++j) {
-      const auto& b = spec_.control_point_bounds[static_cast<size_t>(i)];
-      const size_t v = static_cast<size_t>(map_.parameter_index(i, j));
-      lo[v] = b.first;
-      hi[v] = b.second;
-    }
+  for (int k = 1; k < n; ++k) {
+    const auto& b = spec_.control_point_bounds[static_cast<size_t>(map_.free_point(k).first)];
+    lo[static_cast<size_t>(k)] = b.first;
+    hi[static_cast<size_t>(k)] = b.second;
+  }
 }
 
 void PlannerNlp::constraint_bounds(std::vector<double>& lo, std::vector<double>& hi) const {
@@ -197,10 +196,12 @@ void PlannerNlp::point(const Trajectory& t, double s, bool gradients, Point& out
   const int m = static_cast<int>(derivs_.dq_dp.size());
   for (int i = 0; i < n; ++i) {
     for (int a = 0; a < m; ++a) {
-      const int col = map_.parameter_index(i, derivs_.first + a);
-      din[i * nv + col] += derivs_.dq_dp[static_cast<size_t>(a)];
-      din[(n + i) * nv + col] += derivs_.dqd_dp[static_cast<size_t>(a)];
-      din[(2 * n + i) * nv + col] += derivs_.dqdd_dp[static_cast<size_t>(a)];
+      for (const CyclicMap::Term& t : map_.terms(i, derivs_.first + a)) {
+        const int col = t.parameter;
+        din[i * nv + col] += t.weight * derivs_.dq_dp[static_cast<size_t>(a)];
+        din[(n + i) * nv + col] += t.weight * derivs_.dqd_dp[static_cast<size_t>(a)];
+        din[(2 * n + i) * nv + col] += t.weight * derivs_.dqdd_dp[static_cast<size_t>(a)];
+      }
     }
     din[(n + i) * nv + CyclicMap::kDurationIndex] += derivs_.dqd_dT[static_cast<size_t>(i)];
     din[(2 * n + i) * nv + CyclicMap::kDurationIndex] += derivs_.dqdd_dT[static_cast<size_t>(i)];

@@ -15,7 +15,7 @@
 //
 // Gradients at one s: the B-spline inputs' derivatives with respect to the control points and T
 // (Trajectory::sample_with_derivatives), the outputs' through the derivative kernel's Jacobian
-// d(outputs)/d(inputs), chained to X through the cyclic map's selection. The Jacobian is
+// d(outputs)/d(inputs), chained to X through the cyclic map's terms. The Jacobian is
 // computed dense (rows x variables, row-major) and handed to a solver in its structural
 // pattern: a row depends on the control points of the knot spans its point or interval touches,
 // of the joints its signals involve (q_i, q-dot_i, q-ddot_i: joint i; a kernel output: every
@@ -43,6 +43,7 @@ struct NlpSpec {
   int degree = 3;
   int control_points = 4;
   CyclicMode cyclic = CyclicMode::Mirror;
+  int rest_order = 0;                            // CyclicMap: 1 q' = 0, 2 also q'' = 0 at the ends
   std::vector<int> mirror;                       // joint partners (mirror_permutation)
   std::pair<double, double> duration{0.1, 5.0};  // bounds on T
   /// Per joint, bounds on every one of its control points (empty: unbounded).

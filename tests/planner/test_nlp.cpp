@@ -33,7 +33,8 @@ std::unique_ptr<Built> build(const Problem& p) {
   b->problem = p;
   b->mk = step_model(p);
   b->model = apply_limit_overrides(b->mk.model, p.limits, p.source);
-  b->constraints = build_constraints(b->model, *b->mk.kernels, problem_constraint_options(p, b->model));
+  b->constraints =
+      build_constraints(b->model, *b->mk.kernels, problem_constraint_options(p, b->model));
   b->boundary = boundary_equalities(p, b->model, *b->mk.kernels);
   b->nlp = std::make_unique<PlannerNlp>(
       *b->mk.kernels,
@@ -190,6 +191,24 @@ TEST(Nlp, SeveralSpansWithoutMirror) {
       ASSERT_NEAR(jac[(ne + r) * n + v], fd[0], 1e-6 * std::fmax(1.0, std::fabs(fd[0])))
           << "safe row " << r << ", variable " << v;
     }
+}
+
+TEST(Nlp, PeriodicAndRestJacobiansMatchFiniteDifferences) {
+  // The eliminated control points are combinations of parameters (periodic: 2 P0 - P1 of the
+  // mirror joint): the chaining and the structure must carry them.
+  for (const auto& [mode, rest] :
+       {std::make_pair(CyclicMode::Periodic, 0), std::make_pair(CyclicMode::Mirror, 1),
+        std::make_pair(CyclicMode::None, 1), std::make_pair(CyclicMode::Periodic, 2)}) {
+    SCOPED_TRACE(::testing::Message() << cyclic_name(mode) << ", rest " << rest);
+    Problem p = step_problem(MethodKind::Classical, CostKind::Time);
+    p.control_points = 7;
+    p.cyclic = mode;
+    p.rest_order = rest;
+    p.discretisation.grid = 9;
+    auto b = build(p);
+    EXPECT_EQ(b->nlp->num_variables(), b->nlp->map().num_parameters());
+    expect_jacobian_matches(*b);
+  }
 }
 
 /// Safe rows: (a) each row's gradient is exactly the gradient of its constraint at the row's
