@@ -64,6 +64,7 @@ struct Problem {
   int degree = 3;
   int control_points = 4;
   CyclicMode cyclic = CyclicMode::Mirror;
+  int rest_order = 0;  // boundary.rest: 1, q' = 0 at both ends; with rest_acceleration 2, q'' too
   PoseTarget start, end;                         // tip pose at s = 0 and s = 1
   std::pair<double, double> duration{0.1, 5.0};  // bounds on T, seconds
   std::map<std::string, LimitOverride> limits;   // by joint name; "*" applies to every joint

@@ -403,7 +403,8 @@ void parse_trajectory(const Reader& r, const Value& v, Problem& p) {
            std::to_string(p.control_points) + " (the default)");
   }
   if (const Value* cyclic = b.find("cyclic")) {
-    p.cyclic = r.choice(*cyclic, {"mirror", "none"}) == 0 ? CyclicMode::Mirror : CyclicMode::None;
+    const CyclicMode modes[] = {CyclicMode::Mirror, CyclicMode::Periodic, CyclicMode::None};
+    p.cyclic = modes[r.choice(*cyclic, {"mirror", "periodic", "none"})];
   }
 }
 
@@ -418,6 +419,47 @@ PoseTarget parse_pose(const Reader& r, const Value& v) {
     if (const Value* c = b.find(name)) pose.*field = r.number(*c);
   }
   return pose;
+}
+
+void parse_boundary(const Reader& r, const Value& v, Problem& p) {
+  const Block b(r, v, {"start", "end", "rest", "rest_acceleration"});
+  if (const Value* s = b.find("start")) p.start = parse_pose(r, *s);
+  if (const Value* e = b.find("end")) p.end = parse_pose(r, *e);
+  const Value* rest = b.find("rest");
+  const std::vector<std::string> flag = {"false", "true"};
+  if (rest != nullptr && r.choice(*rest, flag) == 1) p.rest_order = 1;
+  if (const Value* acc = b.find("rest_acceleration"); acc != nullptr && r.choice(*acc, flag) == 1) {
+    if (p.rest_order == 0)
+      r.fail(*acc, "rest_acceleration together with boundary.rest: true", "true without it",
+             "q'' = 0 at the ends is imposed on a motion that starts and ends at rest");
+    p.rest_order = 2;
+  }
+}
+
+// Enough control points for the end conditions (CyclicMap::minimum_control_points), checked once
+// both trajectory and boundary are read. TRAJECTORY is the trajectory block (null when absent).
+void check_end_conditions(const Reader& r, const Value* trajectory, const Value& document,
+                          const Problem& p) {
+  const int minimum = CyclicMap::minimum_control_points(p.cyclic, p.rest_order);
+  if (p.control_points >= minimum) return;
+  const char* rest = p.rest_order == 0   ? ""
+                     : p.rest_order == 1 ? " and boundary.rest"
+                                         : " and boundary.rest with rest_acceleration";
+  const std::string expected = "at least " + std::to_string(minimum) + " for cyclic " +
+                               cyclic_name(p.cyclic) + rest + " (the end conditions fix " +
+                               std::to_string(minimum - 1) + " per joint, one must be free)";
+  YAML::Mark mark = trajectory ? trajectory->mark : document.mark;
+  bool given = false;
+  if (trajectory) {
+    const Block b(r, *trajectory, {});
+    if (const Value* count = b.find("control_points")) {
+      mark = count->mark;
+      given = true;
+    }
+  }
+  r.fail(Value{YAML::Node(), mark, "trajectory.control_points"}, expected,
+         std::to_string(p.control_points) + (given ? "" : " (the default)"),
+         "raise trajectory.control_points to " + std::to_string(minimum));
 }
 
 void parse_limits(const Reader& r, const Value& v, Problem& p) {
@@ -536,11 +578,8 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   p.source = source;
   p.model = parse_model(r, top.require("model", "a mapping with urdf, root and tip"), base_dir);
   if (const Value* v = top.find("trajectory")) parse_trajectory(r, *v, p);
-  if (const Value* v = top.find("boundary")) {
-    const Block b(r, *v, {"start", "end"});
-    if (const Value* s = b.find("start")) p.start = parse_pose(r, *s);
-    if (const Value* e = b.find("end")) p.end = parse_pose(r, *e);
-  }
+  if (const Value* v = top.find("boundary")) parse_boundary(r, *v, p);
+  check_end_conditions(r, top.find("trajectory"), Value{doc, doc.Mark(), kDocument}, p);
   if (const Value* v = top.find("duration")) {
     p.duration = r.range(*v, "[min, max] with 0 < min < max (seconds)",
                          [](double lo, double hi) { return 0.0 < lo && lo < hi; });

@@ -2,9 +2,16 @@
 //
 //   model:          { urdf: PATH (relative to this file), root: LINK, tip: LINK,
 //                     plane: sagittal | none, locks: { JOINT: RAD, ... } }      (required)
-//   trajectory:     { degree: P >= 1, control_points: N >= P + 1, cyclic: mirror | none }
-//   boundary:       { start: POSE, end: POSE }  POSE = any of x, y, z (m), roll, pitch, yaw (rad),
-//                                               the tip pose in the root frame
+//   trajectory:     { degree: P >= 1, control_points: N >= P + 1, cyclic: mirror | periodic | none
+//   }
+//                   mirror: q(T) = M q(0) (positions, the paper's; M swaps left and right);
+//                   periodic: also q'(T) = M q'(0); none: no condition between the ends
+//   boundary:       { start: POSE, end: POSE, rest: BOOL, rest_acceleration: BOOL }
+//                   POSE = any of x, y, z (m), roll, pitch, yaw (rad), the tip pose in the root
+//                   frame; rest: q' = 0 at the start and the end; rest_acceleration (with rest):
+//                   q'' = 0 there too. Periodic needs N >= 4, rest N >= 5, rest_acceleration
+//                   N >= 7 (CyclicMap::minimum_control_points), a UserError on
+//                   trajectory.control_points otherwise
 //   duration:       [MIN, MAX]                  bounds on T, 0 < MIN < MAX, seconds
 //   limits:         { JOINT | all: { lower, upper, velocity, effort } }  any subset per entry;
 //                                               overrides of the URDF's; lower < upper, the

@@ -197,6 +197,7 @@ NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Co
   spec.degree = problem.degree;
   spec.control_points = problem.control_points;
   spec.cyclic = problem.cyclic;
+  spec.rest_order = problem.rest_order;
   std::vector<std::string> names;
   for (const ChainJoint& j : model.joints) names.push_back(j.name);
   spec.mirror = mirror_permutation(names);
@@ -236,7 +237,9 @@ Json problem_json(const Problem& p, const Model& model) {
   j["start"] = target_json(p.start);
   j["end"] = target_json(p.end);
   j["duration"] = range_json(p.duration);
-  j["cyclic"] = p.cyclic == CyclicMode::Mirror ? "mirror" : "none";
+  j["cyclic"] = cyclic_name(p.cyclic);
+  j["rest"] = p.rest_order >= 1;
+  j["rest_acceleration"] = p.rest_order >= 2;
   j["degree"] = p.degree;
   j["control_points"] = p.control_points;
   return j;

@@ -68,8 +68,9 @@ NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Co
 
 /// The trajectory file's "problem" block: zmp {x, y, form}, contact {normal_min (newtons)},
 /// clearance, limits {NAME | all:
-/// {lower, upper, velocity, effort}}, start and end targets, duration bounds, cyclic mode, spline
-/// size, source. Readable by constraint_options (trajectory_report.hpp) and limits_from_json.
+/// {lower, upper, velocity, effort}}, start and end targets, duration bounds, cyclic mode
+/// (mirror, periodic, none), rest and rest_acceleration (booleans), spline size, source. Readable
+/// by constraint_options (trajectory_report.hpp) and limits_from_json.
 nlohmann::ordered_json problem_json(const Problem& problem, const Model& model);
 
 /// The limit overrides of a "problem" block (its "limits" key, "all" for every joint, as the

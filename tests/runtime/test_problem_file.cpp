@@ -246,6 +246,37 @@ TEST(ProblemFile, DefaultControlPointsTooFewForTheDegree) {
       << message;
 }
 
+TEST(ProblemFile, ContinuityConditions) {
+  const Problem p = parse_text(std::string(kModel) +
+                               "trajectory: {control_points: 6, cyclic: periodic}\n"
+                               "boundary: {rest: true}\n");
+  EXPECT_EQ(p.cyclic, CyclicMode::Periodic);
+  EXPECT_EQ(p.rest_order, 1);
+  EXPECT_EQ(parse_text(kModel).rest_order, 0);
+  const Problem q = parse_text(std::string(kModel) +
+                               "trajectory: {control_points: 7, cyclic: none}\n"
+                               "boundary: {rest: true, rest_acceleration: true}\n");
+  EXPECT_EQ(q.cyclic, CyclicMode::None);
+  EXPECT_EQ(q.rest_order, 2);
+  EXPECT_EQ(parse_text(std::string(kModel) + "boundary: {rest: false}\n").rest_order, 0);
+}
+
+TEST(ProblemFile, DefaultControlPointsTooFewForRest) {
+  const std::string message =
+      user_error([] { parse_text(std::string(kModel) + "boundary: {rest: true}"); });
+  EXPECT_NE(message.find("trajectory.control_points: expected at least 5 for cyclic mirror and "
+                         "boundary.rest"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("got 4 (the default)"), std::string::npos) << message;
+  const std::string acceleration = user_error([] {
+    parse_text(std::string(kModel) +
+               "trajectory: {control_points: 6}\nboundary: {rest: true, rest_acceleration: true}");
+  });
+  EXPECT_NE(acceleration.find("trajectory.control_points: expected at least 7"), std::string::npos)
+      << acceleration;
+}
+
 TEST(ProblemFile, FileThatCannotBeRead) {
   const std::string missing = kProblemsDir + "/does_not_exist.yaml";
   const std::string message = user_error([&] { read_problem_file(missing); });
@@ -291,8 +322,19 @@ const Malformed kMalformed[] = {
     {"control_points_too_few",
      "trajectory.control_points: expected at least degree + 1 = 4, got '3'"},
     {"cyclic_unknown",
-     "trajectory.cyclic: expected one of mirror or none, got 'mirrored'; hint: did you mean "
-     "mirror?"},
+     "trajectory.cyclic: expected one of mirror, periodic or none, got 'mirrored'; hint: did you "
+     "mean mirror?"},
+    {"periodic_too_few",
+     "trajectory.control_points: expected at least 4 for cyclic periodic (the end conditions fix "
+     "3 per joint, one must be free), got 3; hint: raise trajectory.control_points to 4"},
+    {"rest_periodic_too_few",
+     "trajectory.control_points: expected at least 5 for cyclic periodic and boundary.rest (the "
+     "end conditions fix 4 per joint, one must be free), got 4; hint: raise "
+     "trajectory.control_points to 5"},
+    {"rest_not_boolean", "boundary.rest: expected one of false or true, got 'yes'"},
+    {"rest_acceleration_without_rest",
+     "boundary.rest_acceleration: expected rest_acceleration together with boundary.rest: true, "
+     "got true without it"},
     {"model_missing_urdf",
      "model.urdf: expected a path to the URDF file, got nothing (the key is missing)"},
     {"model_urdf_not_found",
