@@ -12,6 +12,7 @@ add_library(safemotion_planner
   dense_bfgs.cpp
   ipopt_solver.cpp
   certify.cpp
+  continuity.cpp
   integrity.cpp
   plan.cpp
   summary.cpp

@@ -7,6 +7,7 @@
 
 #include "runtime/input_ranges.hpp"
 #include "runtime/planner/boundary.hpp"
+#include "runtime/planner/continuity.hpp"
 #include "runtime/planner/integrity.hpp"
 #include "runtime/planner/setup.hpp"
 #include "runtime/trajectory_report.hpp"
@@ -278,6 +279,8 @@ Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKer
                          {"residual", residuals}};
   }
   r["boundary"] = boundary;
+  if (!check_continuity(doc, source, r["continuity"], v.problems))
+    r["certified"] = v.certified = false;
   if (doc.extra.contains("certificate") && doc.extra["certificate"].is_object() &&
       doc.extra["certificate"].contains("certified"))
     r["file_certificate"] = doc.extra["certificate"]["certified"];

@@ -12,7 +12,8 @@
 //  - verify_trajectory: the two independent checks `safeplan verify` runs on a trajectory file,
 //    with the constraints rebuilt from the file's model and "problem" block (no limit looser than
 //    the URDF's) or from a problem file the user trusts: certified safe iff no sample violates,
-//    every fine bound is within its limit, and the file's integrity holds (integrity.hpp).
+//    every fine bound is within its limit, the file's integrity holds (integrity.hpp) and the
+//    trajectory is what its "problem" block's cyclic and rest conditions say (continuity.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>

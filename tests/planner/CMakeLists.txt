@@ -5,6 +5,7 @@ add_executable(test_planner
   test_nlp.cpp
   test_plan.cpp
   test_constraint_set.cpp
+  test_continuity.cpp
 )
 target_include_directories(test_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_planner PRIVATE safemotion_planner safemotion_shipped GTest::gtest_main)

@@ -1,0 +1,119 @@
+#include "runtime/planner/continuity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "frontend/errors.hpp"
+
+namespace safemotion::planner {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+bool flag(const Json& problem, const char* key, const std::string& source) {
+  const auto it = problem.find(key);
+  if (it == problem.end()) return false;
+  if (!it->is_boolean())
+    throw UserError(describe(source, std::string("problem.") + key, "true or false", it->dump()));
+  return it->get<bool>();
+}
+
+CyclicMode cyclic_mode(const Json& problem, const std::string& source) {
+  const auto it = problem.find("cyclic");
+  if (it == problem.end()) return CyclicMode::None;
+  for (const CyclicMode m : {CyclicMode::Mirror, CyclicMode::Periodic, CyclicMode::None})
+    if (it->is_string() && it->get<std::string>() == cyclic_name(m)) return m;
+  throw UserError(
+      describe(source, "problem.cyclic", "one of mirror, periodic or none", it->dump()));
+}
+
+}  // namespace
+
+double end_derivative(const Trajectory& trajectory, int joint, int order, bool at_end) {
+  const int p = trajectory.basis().degree(), n = trajectory.basis().num_control_points();
+  const int spans = n - p;
+  // Knot j of the clamped uniform vector is knot(j) / N, exactly.
+  const auto knot = [&](int j) { return std::clamp(j - p, 0, spans); };
+  std::vector<double> q = trajectory.control_points(joint);
+  for (int k = 1; k <= order; ++k) {
+    if (k > p) return 0.0;
+    for (int i = 0; i + k < n; ++i) {
+      const int width = knot(i + p + 1) - knot(i + k);
+      q[static_cast<size_t>(i)] = (p - k + 1) * static_cast<double>(spans) *
+                                  (q[static_cast<size_t>(i + 1)] - q[static_cast<size_t>(i)]) /
+                                  width;
+    }
+  }
+  return q[static_cast<size_t>(at_end ? n - 1 - order : 0)];
+}
+
+bool check_continuity(const TrajectoryDocument& doc, const std::string& source, Json& report,
+                      std::vector<std::string>& problems) {
+  const Json empty = Json::object();
+  const Json& problem = doc.extra.contains("problem") && doc.extra["problem"].is_object()
+                            ? doc.extra["problem"]
+                            : empty;
+  const CyclicMode mode = cyclic_mode(problem, source);
+  const bool rest = flag(problem, "rest", source);
+  const bool rest_acceleration = flag(problem, "rest_acceleration", source);
+
+  const Trajectory& t = doc.trajectory;
+  const std::vector<int> mirror = mirror_permutation(doc.model.joints);
+  const double T = t.duration();
+  const int n = t.basis().num_control_points();
+  double position = 0.0, velocity = 0.0, still = 0.0, acceleration = 0.0;
+  for (int i = 0; i < t.num_joints(); ++i) {
+    const int m = mirror[static_cast<size_t>(i)];
+    position = std::fmax(position, std::fabs(t.control_points(i)[static_cast<size_t>(n - 1)] -
+                                             t.control_points(m)[0]));
+    const double v0 = end_derivative(t, i, 1, false) / T, v1 = end_derivative(t, i, 1, true) / T;
+    velocity = std::fmax(velocity, std::fabs(v1 - end_derivative(t, m, 1, false) / T));
+    still = std::fmax(still, std::fmax(std::fabs(v0), std::fabs(v1)));
+    const double a0 = end_derivative(t, i, 2, false), a1 = end_derivative(t, i, 2, true);
+    acceleration = std::fmax(acceleration, std::fmax(std::fabs(a0), std::fabs(a1)) / (T * T));
+  }
+
+  struct Residual {
+    const char* name;
+    double value;
+    bool required;
+    std::string condition;  // what the problem block states
+    const char* what;
+  };
+  const std::string cyclic = std::string("cyclic ") + cyclic_name(mode);
+  const Residual residuals[] = {
+      {"position", position, mode != CyclicMode::None, cyclic, "max |q(T) - M q(0)| (rad)"},
+      {"velocity", velocity, mode == CyclicMode::Periodic, cyclic, "max |q'(T) - M q'(0)| (rad/s)"},
+      {"rest", still, rest, "rest", "max |q'(0)|, |q'(T)| (rad/s)"},
+      {"acceleration", acceleration, rest_acceleration, "rest_acceleration",
+       "max |q''(0)|, |q''(T)| (rad/s^2)"}};
+  report = Json::object();
+  report["cyclic"] = cyclic_name(mode);
+  report["rest"] = rest;
+  report["rest_acceleration"] = rest_acceleration;
+  report["tolerance"] = kContinuityTolerance;
+  bool ok = true;
+  Json required = Json::array();
+  for (const Residual& r : residuals) {
+    report[r.name] = r.value;
+    if (!r.required) continue;
+    required.push_back(r.name);
+    if (r.value <= kContinuityTolerance) continue;  // NaN fails
+    ok = false;
+    problems.push_back("continuity: the problem block states " + r.condition + " but " + r.what +
+                       " = " + number(r.value) + " > " + number(kContinuityTolerance));
+  }
+  report["required"] = required;
+  report["ok"] = ok;
+  return ok;
+}
+
+}  // namespace safemotion::planner

@@ -1,0 +1,39 @@
+// The end conditions a trajectory file's "problem" block states, re-checked from its control
+// points by `safeplan verify` (design notes, section 9): a file that says periodic or rest must
+// be it.
+//
+// With n control points P[i][0..n-1], degree p, N = n - p uniform knot spans, duration T and M
+// the mirror permutation of the file's joints (mirror_permutation), the residuals are
+//   position      max_i |q_i(T) - q_m(i)(0)| = max_i |P[i][n-1] - P[m(i)][0]|       (rad)
+//   velocity      max_i |q-dot_i(T) - q-dot_m(i)(0)|                               (rad/s)
+//   rest          max_i max(|q-dot_i(0)|, |q-dot_i(T)|)                            (rad/s)
+//   acceleration  max_i max(|q-ddot_i(0)|, |q-ddot_i(T)|)                          (rad/s^2)
+// with the end derivatives from the derivative control points (q'(0) = p N (P1 - P0), ...).
+// Which ones must vanish: position for cyclic mirror and periodic, velocity for periodic, rest
+// for rest: true, acceleration for rest_acceleration: true; each required residual above
+// kContinuityTolerance fails the verification. A file without those keys states no condition
+// (cyclic none, no rest); every residual is reported either way.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "runtime/trajectory_file.hpp"
+
+namespace safemotion::planner {
+
+/// Radians (per second, per second squared): far above the rounding of the exact elimination
+/// (about 1e-15 p N / T), far below anything a robot could feel.
+inline constexpr double kContinuityTolerance = 1e-9;
+
+/// d^order q_joint / ds^order at s = 0 (at_end false) or s = 1, from the control points.
+double end_derivative(const Trajectory& trajectory, int joint, int order, bool at_end);
+
+/// Writes the residuals and what the file requires to REPORT; appends one line per failed
+/// requirement to PROBLEMS. True when every requirement holds. Throws UserError naming SOURCE
+/// and the key when problem.cyclic, problem.rest or problem.rest_acceleration is malformed.
+bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
+                      nlohmann::ordered_json& report, std::vector<std::string>& problems);
+
+}  // namespace safemotion::planner

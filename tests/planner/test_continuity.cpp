@@ -1,0 +1,129 @@
+// The continuity check of `safeplan verify` (runtime/planner/continuity.hpp): the end derivatives
+// from the control points against the B-spline's own evaluation, and the residuals a "problem"
+// block's cyclic and rest conditions require, on trajectories that meet them and on ones that
+// do not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "frontend/errors.hpp"
+#include "runtime/planner/continuity.hpp"
+
+namespace safemotion::planner {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const std::vector<std::string> kJoints = {"l_ankle_pitch", "l_knee", "l_hip_pitch",
+                                          "r_hip_pitch",   "r_knee", "r_ankle_pitch"};
+
+TrajectoryDocument document(const CyclicMap& map, std::mt19937& rng, const Json& problem) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> x(static_cast<size_t>(map.num_parameters()));
+  for (double& v : x) v = u(rng);
+  x[CyclicMap::kDurationIndex] = 0.4;
+  ModelReference model;
+  model.joints = kJoints;
+  Json extra = Json::object();
+  extra["problem"] = problem;
+  return {model, map.to_trajectory(BSpline(3, map.num_control_points()), x), extra};
+}
+
+TEST(Continuity, EndDerivativesMatchTheSpline) {
+  std::mt19937 rng(7500);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int degree = 1; degree <= 5; ++degree) {
+    for (int n = degree + 1; n <= degree + 4; ++n) {
+      std::vector<double> p(static_cast<size_t>(n));
+      for (double& v : p) v = u(rng);
+      const Trajectory t(BSpline(degree, n), 1.0, {p});
+      for (int order = 1; order <= 3; ++order) {
+        for (const bool end : {false, true}) {
+          const double expect = t.value_s(0, end ? 1.0 : 0.0, order);
+          EXPECT_NEAR(end_derivative(t, 0, order, end), expect, 1e-11 * (1 + std::fabs(expect)))
+              << "degree " << degree << ", " << n << " control points, order " << order
+              << (end ? " at 1" : " at 0");
+        }
+      }
+    }
+  }
+}
+
+TEST(Continuity, WhatTheMapFixesPasses) {
+  std::mt19937 rng(7600);
+  const std::vector<int> m = mirror_permutation(kJoints);
+  const Json periodic = {{"cyclic", "periodic"}, {"rest", false}};
+  const TrajectoryDocument a = document(CyclicMap(CyclicMode::Periodic, m, 6), rng, periodic);
+  Json report;
+  std::vector<std::string> problems;
+  EXPECT_TRUE(check_continuity(a, "a.json", report, problems)) << report.dump();
+  EXPECT_TRUE(problems.empty());
+  EXPECT_EQ(report["position"].get<double>(), 0.0);
+  EXPECT_LE(report["velocity"].get<double>(), 1e-13);
+  EXPECT_GT(report["rest"].get<double>(), 1e-3);  // reported, not required
+  EXPECT_EQ(report["required"], Json::array({"position", "velocity"}));
+
+  const Json rest = {{"cyclic", "periodic"}, {"rest", true}, {"rest_acceleration", true}};
+  const TrajectoryDocument b = document(CyclicMap(CyclicMode::Periodic, m, 8, 2), rng, rest);
+  EXPECT_TRUE(check_continuity(b, "b.json", report, problems)) << report.dump();
+  EXPECT_EQ(report["rest"].get<double>(), 0.0);
+  EXPECT_EQ(report["acceleration"].get<double>(), 0.0);
+  EXPECT_EQ(report["velocity"].get<double>(), 0.0);
+  EXPECT_TRUE(problems.empty());
+}
+
+TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
+  std::mt19937 rng(7700);
+  const std::vector<int> m = mirror_permutation(kJoints);
+  const CyclicMap mirror(CyclicMode::Mirror, m, 6);
+  for (const auto& [claim, residual] : std::vector<std::pair<Json, std::string>>{
+           {{{"cyclic", "periodic"}}, "velocity"},
+           {{{"cyclic", "mirror"}, {"rest", true}}, "rest"},
+           {{{"cyclic", "mirror"}, {"rest", true}, {"rest_acceleration", true}}, "acceleration"}}) {
+    TrajectoryDocument d = document(mirror, rng, claim);
+    Json report;
+    std::vector<std::string> problems;
+    EXPECT_FALSE(check_continuity(d, "d.json", report, problems)) << claim.dump();
+    ASSERT_FALSE(problems.empty()) << claim.dump();
+    EXPECT_NE(problems.back().find("continuity: the problem block states"), std::string::npos)
+        << problems.back();
+    EXPECT_GT(report[residual].get<double>(), kContinuityTolerance) << claim.dump();
+  }
+  // A last control point moved by 1e-6 rad breaks the mirror condition itself.
+  TrajectoryDocument d = document(mirror, rng, {{"cyclic", "mirror"}});
+  std::vector<std::vector<double>> p = d.trajectory.control_points();
+  p[2][5] += 1e-6;
+  d.trajectory = Trajectory(d.trajectory.basis(), d.trajectory.duration(), p);
+  Json report;
+  std::vector<std::string> problems;
+  EXPECT_FALSE(check_continuity(d, "d.json", report, problems));
+  EXPECT_NEAR(report["position"].get<double>(), 1e-6, 1e-12);
+  // Stated as none, nothing is required.
+  d.extra["problem"]["cyclic"] = "none";
+  problems.clear();
+  EXPECT_TRUE(check_continuity(d, "d.json", report, problems));
+  EXPECT_EQ(report["required"], Json::array());
+}
+
+TEST(Continuity, MalformedKeysAreUserErrors) {
+  std::mt19937 rng(7800);
+  const CyclicMap map(CyclicMode::Mirror, mirror_permutation(kJoints), 4);
+  Json report;
+  std::vector<std::string> problems;
+  for (const Json& bad :
+       {Json{{"cyclic", "cyclic"}}, Json{{"rest", "yes"}}, Json{{"rest_acceleration", 1}}}) {
+    const TrajectoryDocument d = document(map, rng, bad);
+    try {
+      check_continuity(d, "bad.json", report, problems);
+      ADD_FAILURE() << bad.dump() << " was accepted";
+    } catch (const UserError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("bad.json: problem.", 0), 0u) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace safemotion::planner
