@@ -92,18 +92,17 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source, 
   const Residual residuals[] = {
       {"position", position, mode != CyclicMode::None, cyclic, "max |q(T) - M q(0)| (rad)"},
       {"velocity", velocity, mode == CyclicMode::Periodic, cyclic, "max |q'(T) - M q'(0)| (rad/s)"},
-      {"rest", still, rest, "rest", "max |q'(0)|, |q'(T)| (rad/s)"},
-      {"acceleration", acceleration, rest_acceleration, "rest_acceleration",
+      {"rest_velocity", still, rest, "rest", "max |q'(0)|, |q'(T)| (rad/s)"},
+      {"rest_acceleration", acceleration, rest_acceleration, "rest_acceleration",
        "max |q''(0)|, |q''(T)| (rad/s^2)"}};
   report = Json::object();
-  report["cyclic"] = cyclic_name(mode);
-  report["rest"] = rest;
-  report["rest_acceleration"] = rest_acceleration;
+  report["stated"] = {
+      {"cyclic", cyclic_name(mode)}, {"rest", rest}, {"rest_acceleration", rest_acceleration}};
   report["tolerance"] = kContinuityTolerance;
   bool ok = true;
-  Json required = Json::array();
+  Json values = Json::object(), required = Json::array();
   for (const Residual& r : residuals) {
-    report[r.name] = r.value;
+    values[r.name] = r.value;
     if (!r.required) continue;
     required.push_back(r.name);
     if (r.value <= kContinuityTolerance) continue;  // NaN fails
@@ -111,6 +110,7 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source, 
     problems.push_back("continuity: the problem block states " + r.condition + " but " + r.what +
                        " = " + number(r.value) + " > " + number(kContinuityTolerance));
   }
+  report["residuals"] = values;
   report["required"] = required;
   report["ok"] = ok;
   return ok;

@@ -4,13 +4,15 @@
 //
 // With n control points P[i][0..n-1], degree p, N = n - p uniform knot spans, duration T and M
 // the mirror permutation of the file's joints (mirror_permutation), the residuals are
-//   position      max_i |q_i(T) - q_m(i)(0)| = max_i |P[i][n-1] - P[m(i)][0]|       (rad)
-//   velocity      max_i |q-dot_i(T) - q-dot_m(i)(0)|                               (rad/s)
-//   rest          max_i max(|q-dot_i(0)|, |q-dot_i(T)|)                            (rad/s)
-//   acceleration  max_i max(|q-ddot_i(0)|, |q-ddot_i(T)|)                          (rad/s^2)
+//   position           max_i |q_i(T) - q_m(i)(0)| = max_i |P[i][n-1] - P[m(i)][0]|  (rad)
+//   velocity           max_i |q-dot_i(T) - q-dot_m(i)(0)|                          (rad/s)
+//   rest_velocity      max_i max(|q-dot_i(0)|, |q-dot_i(T)|)                       (rad/s)
+//   rest_acceleration  max_i max(|q-ddot_i(0)|, |q-ddot_i(T)|)                     (rad/s^2)
 // with the end derivatives from the derivative control points (q'(0) = p N (P1 - P0), ...).
-// Which ones must vanish: position for cyclic mirror and periodic, velocity for periodic, rest
-// for rest: true, acceleration for rest_acceleration: true; each required residual above
+// Which ones must vanish: position for cyclic mirror and periodic, velocity for periodic,
+// rest_velocity for rest: true, rest_acceleration for rest_acceleration: true; the report
+// {stated {cyclic, rest, rest_acceleration}, tolerance, residuals, required, ok} gives them
+// all. Each required residual above
 // kContinuityTolerance fails the verification. A file without those keys states no condition
 // (cyclic none, no rest); every residual is reported either way.
 #pragma once

@@ -61,17 +61,18 @@ TEST(Continuity, WhatTheMapFixesPasses) {
   std::vector<std::string> problems;
   EXPECT_TRUE(check_continuity(a, "a.json", report, problems)) << report.dump();
   EXPECT_TRUE(problems.empty());
-  EXPECT_EQ(report["position"].get<double>(), 0.0);
-  EXPECT_LE(report["velocity"].get<double>(), 1e-13);
-  EXPECT_GT(report["rest"].get<double>(), 1e-3);  // reported, not required
+  EXPECT_EQ(report["residuals"]["position"].get<double>(), 0.0);
+  EXPECT_LE(report["residuals"]["velocity"].get<double>(), 1e-13);
+  EXPECT_GT(report["residuals"]["rest_velocity"].get<double>(), 1e-3);  // reported, not required
   EXPECT_EQ(report["required"], Json::array({"position", "velocity"}));
 
   const Json rest = {{"cyclic", "periodic"}, {"rest", true}, {"rest_acceleration", true}};
   const TrajectoryDocument b = document(CyclicMap(CyclicMode::Periodic, m, 8, 2), rng, rest);
   EXPECT_TRUE(check_continuity(b, "b.json", report, problems)) << report.dump();
-  EXPECT_EQ(report["rest"].get<double>(), 0.0);
-  EXPECT_EQ(report["acceleration"].get<double>(), 0.0);
-  EXPECT_EQ(report["velocity"].get<double>(), 0.0);
+  EXPECT_EQ(report["stated"], rest);
+  EXPECT_EQ(report["residuals"]["rest_velocity"].get<double>(), 0.0);
+  EXPECT_EQ(report["residuals"]["rest_acceleration"].get<double>(), 0.0);
+  EXPECT_EQ(report["residuals"]["velocity"].get<double>(), 0.0);
   EXPECT_TRUE(problems.empty());
 }
 
@@ -81,8 +82,9 @@ TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
   const CyclicMap mirror(CyclicMode::Mirror, m, 6);
   for (const auto& [claim, residual] : std::vector<std::pair<Json, std::string>>{
            {{{"cyclic", "periodic"}}, "velocity"},
-           {{{"cyclic", "mirror"}, {"rest", true}}, "rest"},
-           {{{"cyclic", "mirror"}, {"rest", true}, {"rest_acceleration", true}}, "acceleration"}}) {
+           {{{"cyclic", "mirror"}, {"rest", true}}, "rest_velocity"},
+           {{{"cyclic", "mirror"}, {"rest", true}, {"rest_acceleration", true}},
+            "rest_acceleration"}}) {
     TrajectoryDocument d = document(mirror, rng, claim);
     Json report;
     std::vector<std::string> problems;
@@ -90,7 +92,7 @@ TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
     ASSERT_FALSE(problems.empty()) << claim.dump();
     EXPECT_NE(problems.back().find("continuity: the problem block states"), std::string::npos)
         << problems.back();
-    EXPECT_GT(report[residual].get<double>(), kContinuityTolerance) << claim.dump();
+    EXPECT_GT(report["residuals"][residual].get<double>(), kContinuityTolerance) << claim.dump();
   }
   // A last control point moved by 1e-6 rad breaks the mirror condition itself.
   TrajectoryDocument d = document(mirror, rng, {{"cyclic", "mirror"}});
@@ -100,7 +102,7 @@ TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
   Json report;
   std::vector<std::string> problems;
   EXPECT_FALSE(check_continuity(d, "d.json", report, problems));
-  EXPECT_NEAR(report["position"].get<double>(), 1e-6, 1e-12);
+  EXPECT_NEAR(report["residuals"]["position"].get<double>(), 1e-6, 1e-12);
   // Stated as none, nothing is required.
   d.extra["problem"]["cyclic"] = "none";
   problems.clear();
