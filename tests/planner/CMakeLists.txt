@@ -42,3 +42,14 @@ add_test(NAME planner.plan_models
          COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plan_models_test.sh
                  $<TARGET_FILE:safeplan> $<TARGET_FILE:arm3d_planner> ${PROJECT_SOURCE_DIR})
 set_tests_properties(planner.plan_models PROPERTIES LABELS planner TIMEOUT 300)
+
+# The 5 cm step with cyclic periodic and with boundary.rest, planned, certified and verified
+# through the command line; verify refusing a file whose stated end conditions do not hold.
+add_executable(test_continuity_cli test_continuity_cli.cpp)
+target_link_libraries(test_continuity_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_continuity_cli PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SAFEPLAN_EXECUTABLE="$<TARGET_FILE:safeplan>")
+add_dependencies(test_continuity_cli safeplan)
+# One process for all its cases: they share the two plans.
+add_test(NAME planner.continuity_cli COMMAND test_continuity_cli)
+set_tests_properties(planner.continuity_cli PROPERTIES LABELS planner TIMEOUT 300)
