@@ -2,8 +2,8 @@
 //
 //   model:          { urdf: PATH (relative to this file), root: LINK, tip: LINK,
 //                     plane: sagittal | none, locks: { JOINT: RAD, ... } }      (required)
-//   trajectory:     { degree: P >= 1, control_points: N >= P + 1, cyclic: mirror | periodic | none
-//   }
+//   trajectory:     { degree: P >= 1, control_points: N >= P + 1,
+//                     cyclic: mirror | periodic | none }
 //                   mirror: q(T) = M q(0) (positions, the paper's; M swaps left and right);
 //                   periodic: also q'(T) = M q'(0); none: no condition between the ends
 //   boundary:       { start: POSE, end: POSE, rest: BOOL, rest_acceleration: BOOL }

@@ -55,8 +55,8 @@ double end_derivative(const Trajectory& trajectory, int joint, int order, bool a
   return q[static_cast<size_t>(at_end ? n - 1 - order : 0)];
 }
 
-bool check_continuity(const TrajectoryDocument& doc, const std::string& source, Json& report,
-                      std::vector<std::string>& problems) {
+bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
+                      const Problem* trusted, Json& report, std::vector<std::string>& problems) {
   const Json empty = Json::object();
   const Json& problem = doc.extra.contains("problem") && doc.extra["problem"].is_object()
                             ? doc.extra["problem"]
@@ -81,34 +81,58 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source, 
     acceleration = std::fmax(acceleration, std::fmax(std::fabs(a0), std::fabs(a1)) / (T * T));
   }
 
+  // Who states which conditions: the file's problem block, and the user's problem file.
+  struct Stated {
+    std::string by;
+    CyclicMode mode;
+    bool rest, rest_acceleration;
+  };
+  std::vector<Stated> stated = {{"the problem block", mode, rest, rest_acceleration}};
+  if (trusted)
+    stated.push_back(
+        {trusted->source, trusted->cyclic, trusted->rest_order >= 1, trusted->rest_order >= 2});
   struct Residual {
     const char* name;
     double value;
-    bool required;
-    std::string condition;  // what the problem block states
     const char* what;
+    bool (*required)(const Stated&);
   };
-  const std::string cyclic = std::string("cyclic ") + cyclic_name(mode);
   const Residual residuals[] = {
-      {"position", position, mode != CyclicMode::None, cyclic, "max |q(T) - M q(0)| (rad)"},
-      {"velocity", velocity, mode == CyclicMode::Periodic, cyclic, "max |q'(T) - M q'(0)| (rad/s)"},
-      {"rest_velocity", still, rest, "rest", "max |q'(0)|, |q'(T)| (rad/s)"},
-      {"rest_acceleration", acceleration, rest_acceleration, "rest_acceleration",
-       "max |q''(0)|, |q''(T)| (rad/s^2)"}};
+      {"position", position, "max |q(T) - M q(0)| (rad)",
+       [](const Stated& s) { return s.mode != CyclicMode::None; }},
+      {"velocity", velocity, "max |q'(T) - M q'(0)| (rad/s)",
+       [](const Stated& s) { return s.mode == CyclicMode::Periodic; }},
+      {"rest_velocity", still, "max |q'(0)|, |q'(T)| (rad/s)",
+       [](const Stated& s) { return s.rest; }},
+      {"rest_acceleration", acceleration, "max |q''(0)|, |q''(T)| (rad/s^2)",
+       [](const Stated& s) { return s.rest_acceleration; }}};
+  const auto condition = [](const Stated& s, const std::string& residual) {
+    if (residual == "rest_velocity") return std::string("rest");
+    if (residual == "rest_acceleration") return residual;
+    return std::string("cyclic ") + cyclic_name(s.mode);
+  };
   report = Json::object();
   report["stated"] = {
       {"cyclic", cyclic_name(mode)}, {"rest", rest}, {"rest_acceleration", rest_acceleration}};
+  if (trusted)
+    report["problem_file"] = {{"cyclic", cyclic_name(trusted->cyclic)},
+                              {"rest", trusted->rest_order >= 1},
+                              {"rest_acceleration", trusted->rest_order >= 2}};
   report["tolerance"] = kContinuityTolerance;
   bool ok = true;
   Json values = Json::object(), required = Json::array();
   for (const Residual& r : residuals) {
     values[r.name] = r.value;
-    if (!r.required) continue;
-    required.push_back(r.name);
-    if (r.value <= kContinuityTolerance) continue;  // NaN fails
-    ok = false;
-    problems.push_back("continuity: the problem block states " + r.condition + " but " + r.what +
-                       " = " + number(r.value) + " > " + number(kContinuityTolerance));
+    bool listed = false;
+    for (const Stated& s : stated) {
+      if (!r.required(s)) continue;
+      if (!listed) required.push_back(r.name);
+      listed = true;
+      if (r.value <= kContinuityTolerance) continue;  // NaN fails
+      ok = false;
+      problems.push_back("continuity: " + s.by + " states " + condition(s, r.name) + " but " +
+                         r.what + " = " + number(r.value) + " > " + number(kContinuityTolerance));
+    }
   }
   report["residuals"] = values;
   report["required"] = required;

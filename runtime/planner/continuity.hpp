@@ -11,16 +11,17 @@
 // with the end derivatives from the derivative control points (q'(0) = p N (P1 - P0), ...).
 // Which ones must vanish: position for cyclic mirror and periodic, velocity for periodic,
 // rest_velocity for rest: true, rest_acceleration for rest_acceleration: true; the report
-// {stated {cyclic, rest, rest_acceleration}, tolerance, residuals, required, ok} gives them
-// all. Each required residual above
-// kContinuityTolerance fails the verification. A file without those keys states no condition
-// (cyclic none, no rest); every residual is reported either way.
+// {stated {cyclic, rest, rest_acceleration}, problem_file {...}, tolerance, residuals,
+// required, ok} gives them all. Each required residual above kContinuityTolerance fails the
+// verification, whether the file states the condition or a trusted problem file (verify
+// --problem) does. A file without those keys states no condition (cyclic none, no rest).
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "runtime/problem.hpp"
 #include "runtime/trajectory_file.hpp"
 
 namespace safemotion::planner {
@@ -32,10 +33,13 @@ inline constexpr double kContinuityTolerance = 1e-9;
 /// d^order q_joint / ds^order at s = 0 (at_end false) or s = 1, from the control points.
 double end_derivative(const Trajectory& trajectory, int joint, int order, bool at_end);
 
-/// Writes the residuals and what the file requires to REPORT; appends one line per failed
-/// requirement to PROBLEMS. True when every requirement holds. Throws UserError naming SOURCE
-/// and the key when problem.cyclic, problem.rest or problem.rest_acceleration is malformed.
+/// Writes the residuals and what is required to REPORT; appends one line per failed requirement
+/// to PROBLEMS. The requirements are the file's and, when TRUSTED (a problem file the user gave)
+/// is not null, also that problem's. True when every requirement holds. Throws UserError naming
+/// SOURCE and the key when problem.cyclic, problem.rest or problem.rest_acceleration is
+/// malformed.
 bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
-                      nlohmann::ordered_json& report, std::vector<std::string>& problems);
+                      const Problem* trusted, nlohmann::ordered_json& report,
+                      std::vector<std::string>& problems);
 
 }  // namespace safemotion::planner

@@ -59,7 +59,7 @@ TEST(Continuity, WhatTheMapFixesPasses) {
   const TrajectoryDocument a = document(CyclicMap(CyclicMode::Periodic, m, 6), rng, periodic);
   Json report;
   std::vector<std::string> problems;
-  EXPECT_TRUE(check_continuity(a, "a.json", report, problems)) << report.dump();
+  EXPECT_TRUE(check_continuity(a, "a.json", nullptr, report, problems)) << report.dump();
   EXPECT_TRUE(problems.empty());
   EXPECT_EQ(report["residuals"]["position"].get<double>(), 0.0);
   EXPECT_LE(report["residuals"]["velocity"].get<double>(), 1e-13);
@@ -68,7 +68,7 @@ TEST(Continuity, WhatTheMapFixesPasses) {
 
   const Json rest = {{"cyclic", "periodic"}, {"rest", true}, {"rest_acceleration", true}};
   const TrajectoryDocument b = document(CyclicMap(CyclicMode::Periodic, m, 8, 2), rng, rest);
-  EXPECT_TRUE(check_continuity(b, "b.json", report, problems)) << report.dump();
+  EXPECT_TRUE(check_continuity(b, "b.json", nullptr, report, problems)) << report.dump();
   EXPECT_EQ(report["stated"], rest);
   EXPECT_EQ(report["residuals"]["rest_velocity"].get<double>(), 0.0);
   EXPECT_EQ(report["residuals"]["rest_acceleration"].get<double>(), 0.0);
@@ -88,7 +88,7 @@ TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
     TrajectoryDocument d = document(mirror, rng, claim);
     Json report;
     std::vector<std::string> problems;
-    EXPECT_FALSE(check_continuity(d, "d.json", report, problems)) << claim.dump();
+    EXPECT_FALSE(check_continuity(d, "d.json", nullptr, report, problems)) << claim.dump();
     ASSERT_FALSE(problems.empty()) << claim.dump();
     EXPECT_NE(problems.back().find("continuity: the problem block states"), std::string::npos)
         << problems.back();
@@ -101,13 +101,33 @@ TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
   d.trajectory = Trajectory(d.trajectory.basis(), d.trajectory.duration(), p);
   Json report;
   std::vector<std::string> problems;
-  EXPECT_FALSE(check_continuity(d, "d.json", report, problems));
+  EXPECT_FALSE(check_continuity(d, "d.json", nullptr, report, problems));
   EXPECT_NEAR(report["residuals"]["position"].get<double>(), 1e-6, 1e-12);
   // Stated as none, nothing is required.
   d.extra["problem"]["cyclic"] = "none";
   problems.clear();
-  EXPECT_TRUE(check_continuity(d, "d.json", report, problems));
+  EXPECT_TRUE(check_continuity(d, "d.json", nullptr, report, problems));
   EXPECT_EQ(report["required"], Json::array());
+}
+
+TEST(Continuity, ATrustedProblemFileAddsItsConditions) {
+  std::mt19937 rng(7900);
+  const TrajectoryDocument d =
+      document(CyclicMap(CyclicMode::Periodic, mirror_permutation(kJoints), 6), rng,
+               {{"cyclic", "periodic"}, {"rest", false}});
+  Problem trusted;
+  trusted.source = "step.yaml";
+  trusted.cyclic = CyclicMode::Periodic;
+  Json report;
+  std::vector<std::string> problems;
+  EXPECT_TRUE(check_continuity(d, "d.json", &trusted, report, problems)) << report.dump();
+  trusted.rest_order = 1;
+  EXPECT_FALSE(check_continuity(d, "d.json", &trusted, report, problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].rfind("continuity: step.yaml states rest but max |q'(0)|", 0), 0u)
+      << problems[0];
+  EXPECT_EQ(report["problem_file"]["rest"], true);
+  EXPECT_EQ(report["stated"]["rest"], false);
 }
 
 TEST(Continuity, MalformedKeysAreUserErrors) {
@@ -119,7 +139,7 @@ TEST(Continuity, MalformedKeysAreUserErrors) {
        {Json{{"cyclic", "cyclic"}}, Json{{"rest", "yes"}}, Json{{"rest_acceleration", 1}}}) {
     const TrajectoryDocument d = document(map, rng, bad);
     try {
-      check_continuity(d, "bad.json", report, problems);
+      check_continuity(d, "bad.json", nullptr, report, problems);
       ADD_FAILURE() << bad.dump() << " was accepted";
     } catch (const UserError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("bad.json: problem.", 0), 0u) << e.what();
