@@ -7,7 +7,7 @@
 #   OUTPUT_DIR d): runs safegen at build time (again only when the URDF or safegen changed)
 #   and builds NAME_kernels from the result.
 # safemotion_kernel_registry(FILE KERNELS a b ...): writes FILE, the source that defines
-#   shipped_kernels() (runtime/kernel_set.hpp) as the kernel sets a, b, ...; the program that
+#   shipped_kernels() (runtime/kernels/kernel_set.hpp) as the kernel sets a, b, ...; the program that
 #   compiles it links their libraries.
 # safemotion_add_planner(NAME URDF u ROOT r TIP t [PLANE sagittal] [LOCKS j=v ...]): the
 #   executable NAME, safeplan's command line with this robot's kernels as well as the shipped

@@ -1,7 +1,7 @@
 // A fingerprint of the normalised chain model: everything the kernels depend on, written
 // canonically (names quoted and escaped, exact hex constants), hashed with SHA-256. Two URDFs
 // that yield the same chain (elements reordered, comments, meshes) hash the same. Kernels are
-// matched to a model by the hash and the canonical text itself (runtime/kernel_set.hpp).
+// matched to a model by the hash and the canonical text itself (runtime/kernels/kernel_set.hpp).
 #pragma once
 
 #include <string>

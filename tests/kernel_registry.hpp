@@ -9,7 +9,7 @@
 #include "hoap3_legs.h"
 #include "hoap3_sagittal.h"
 #include "pendulum2.h"
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 
 namespace safemotion::testing {
 

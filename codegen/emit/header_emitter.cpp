@@ -5,7 +5,7 @@ namespace safemotion::codegen {
 std::string emit_header(const KernelSource& k) {
   const Program& p = *k.program;
   std::string s = banner(k, "kernel entry points");
-  s += "#pragma once\n\n#include \"runtime/interval.hpp\"\n\n";
+  s += "#pragma once\n\n#include \"runtime/numeric/interval.hpp\"\n\n";
   s += "// Inputs, in order:";
   for (size_t i = 0; i < p.inputs.size(); ++i)
     s += (i % 6 == 0 ? "\n//  " : "") + std::string(" ") + p.inputs[i];

@@ -79,7 +79,7 @@ std::string set_statements(const KernelSource& k, const SetStyle& style) {
 
 std::string emit_interval_kernel(const KernelSource& k) {
   std::string s = banner(k, "natural interval inclusion of every output over a box of states");
-  s += "#include \"" + k.name + ".h\"\n#include \"runtime/interval_register.hpp\"\n\n";
+  s += "#include \"" + k.name + ".h\"\n#include \"runtime/numeric/interval_register.hpp\"\n\n";
   s += "using safemotion::Interval;\nusing safemotion::IntervalReg;\n\n";
   s += "extern \"C\" void " + k.name + "_interval(const Interval* in, Interval* out) {\n";
   // Intervals stay in register form (lo, -hi) between operations (interval_register.hpp).
@@ -91,7 +91,7 @@ std::string emit_interval_kernel(const KernelSource& k) {
 std::string emit_taylor_kernel(const KernelSource& k) {
   std::string s =
       banner(k, "truncated Taylor series in time of every output, interval coefficients");
-  s += "#include \"" + k.name + ".h\"\n#include \"runtime/taylor.hpp\"\n\n";
+  s += "#include \"" + k.name + ".h\"\n#include \"runtime/numeric/taylor.hpp\"\n\n";
   s += "using safemotion::Interval;\n\n";
   s += "namespace {\n\n";
   s += "using namespace safemotion::taylor;\n\n";

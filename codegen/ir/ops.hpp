@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 
 namespace safemotion::codegen {
 
@@ -25,7 +25,8 @@ struct OpInfo {
   double (*value)(double a, double b);
   /// Partial derivatives with respect to a and b at (a, b) with result r.
   void (*partials)(double a, double b, double r, double out[2]);
-  /// The interval rule: an enclosure of the value over boxes a and b (runtime/interval.hpp).
+  /// The interval rule: an enclosure of the value over boxes a and b
+  /// (runtime/numeric/interval.hpp).
   Interval (*enclose)(Interval a, Interval b);
 };
 

@@ -4,7 +4,7 @@
 // Input hash (normalised chain model): 159a5a68a99bb20287149ad29d0cae038839f2a66581dbc933d7ae375e4f73f7
 #pragma once
 
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 
 // Inputs, in order:
 //   q[0] q[1] q[2] q[3] q[4] q[5]

@@ -3,7 +3,7 @@
 //   safegen generate hoap3.urdf --root l_sole --tip r_sole --name hoap3_legs -o DIR
 // Input hash (normalised chain model): 159a5a68a99bb20287149ad29d0cae038839f2a66581dbc933d7ae375e4f73f7
 #include "hoap3_legs.h"
-#include "runtime/interval_register.hpp"
+#include "runtime/numeric/interval_register.hpp"
 
 using safemotion::Interval;
 using safemotion::IntervalReg;

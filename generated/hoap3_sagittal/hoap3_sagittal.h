@@ -4,7 +4,7 @@
 // Input hash (normalised chain model): 0c7ba9d3edc5763f279bf9f169bcfb2695b5087df5b0b39bd30098793c995416
 #pragma once
 
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 
 // Inputs, in order:
 //   q[0] q[1] q[2] q[3] q[4] q[5]

@@ -3,7 +3,7 @@
 //   safegen generate hoap3.urdf --root l_sole --tip r_sole --plane sagittal --name hoap3_sagittal -o DIR
 // Input hash (normalised chain model): 0c7ba9d3edc5763f279bf9f169bcfb2695b5087df5b0b39bd30098793c995416
 #include "hoap3_sagittal.h"
-#include "runtime/interval_register.hpp"
+#include "runtime/numeric/interval_register.hpp"
 
 using safemotion::Interval;
 using safemotion::IntervalReg;

@@ -4,7 +4,7 @@
 # section IV-D, which gives figures 5 and 6.
 # Plan it with `safeplan plan models/hoap3/step7cm.yaml -o step.json`; flags
 # such as --method, --cost, --grid, --intervals and --splits override the
-# values below. The keys are described in runtime/problem_file.hpp.
+# values below. The keys are described in runtime/problem/problem_file.hpp.
 
 # The paper's 6-dof serial chain (section II-A): from the stance foot, fixed
 # to the ground, to the swing foot, pitch joints only (stance ankle, knee and

@@ -8,6 +8,5 @@ add_library(safemotion_experiments
   stick_kinematics.cpp
   stick_figure.cpp
   stick_animation.cpp
-  figure_commands.cpp
 )
 target_link_libraries(safemotion_experiments PUBLIC safemotion_planner)

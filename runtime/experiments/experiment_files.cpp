@@ -14,8 +14,8 @@
 #include <map>
 
 #include "frontend/errors.hpp"
+#include "runtime/bound/trajectory_report.hpp"
 #include "runtime/planner/setup.hpp"
-#include "runtime/trajectory_report.hpp"
 
 namespace safemotion::experiments {
 namespace {

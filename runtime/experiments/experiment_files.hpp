@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/constraints.hpp"
-#include "runtime/model_kernels.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/bound/constraints.hpp"
+#include "runtime/kernels/model_kernels.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::experiments {
 

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "frontend/errors.hpp"
+#include "runtime/bound/interval_bound.hpp"
 #include "runtime/experiments/experiment_files.hpp"
-#include "runtime/interval_bound.hpp"
 
 namespace safemotion::experiments {
 namespace {

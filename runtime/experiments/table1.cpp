@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "frontend/errors.hpp"
+#include "runtime/bound/trajectory_report.hpp"
 #include "runtime/planner/setup.hpp"
-#include "runtime/trajectory_report.hpp"
 
 namespace safemotion {
 namespace {

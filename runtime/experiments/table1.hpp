@@ -24,11 +24,11 @@
 #include <string>
 #include <vector>
 
-#include "runtime/constraints.hpp"
-#include "runtime/input_ranges.hpp"
-#include "runtime/interval_bound.hpp"
-#include "runtime/model_kernels.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/bound/constraints.hpp"
+#include "runtime/bound/interval_bound.hpp"
+#include "runtime/kernels/model_kernels.hpp"
+#include "runtime/trajectory/input_ranges.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion {
 

@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "frontend/errors.hpp"
-#include "runtime/atomic_write.hpp"
 #include "runtime/multistart/progress.hpp"
 #include "runtime/multistart/results_file.hpp"
 #include "runtime/multistart/summary.hpp"
 #include "runtime/multistart/worker_pool.hpp"
 #include "runtime/planner/plan.hpp"
 #include "runtime/planner/setup.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::multistart {
 namespace {

@@ -16,9 +16,9 @@
 #include <ostream>
 #include <string>
 
-#include "runtime/model_kernels.hpp"
+#include "runtime/kernels/model_kernels.hpp"
 #include "runtime/planner/plan.hpp"
-#include "runtime/problem.hpp"
+#include "runtime/problem/problem.hpp"
 
 namespace safemotion::multistart {
 

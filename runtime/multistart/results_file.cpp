@@ -10,7 +10,7 @@
 #include <map>
 
 #include "frontend/errors.hpp"
-#include "runtime/atomic_write.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::multistart {
 namespace {

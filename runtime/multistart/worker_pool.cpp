@@ -14,7 +14,7 @@
 #include <optional>
 
 #include "frontend/errors.hpp"
-#include "runtime/atomic_write.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::multistart {
 namespace {

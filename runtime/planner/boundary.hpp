@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "frontend/model.hpp"
-#include "runtime/kernel_set.hpp"
-#include "runtime/problem.hpp"
+#include "runtime/kernels/kernel_set.hpp"
+#include "runtime/problem/problem.hpp"
 
 namespace safemotion::planner {
 

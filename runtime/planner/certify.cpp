@@ -5,13 +5,13 @@
 #include <limits>
 #include <sstream>
 
-#include "runtime/fp_environment.hpp"
-#include "runtime/input_ranges.hpp"
+#include "runtime/bound/trajectory_report.hpp"
+#include "runtime/numeric/fp_environment.hpp"
 #include "runtime/planner/boundary.hpp"
 #include "runtime/planner/continuity.hpp"
 #include "runtime/planner/integrity.hpp"
 #include "runtime/planner/setup.hpp"
-#include "runtime/trajectory_report.hpp"
+#include "runtime/trajectory/input_ranges.hpp"
 
 namespace safemotion::planner {
 namespace {

@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "runtime/constraints.hpp"
-#include "runtime/interval_bound.hpp"
-#include "runtime/model_kernels.hpp"
-#include "runtime/problem.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/bound/constraints.hpp"
+#include "runtime/bound/interval_bound.hpp"
+#include "runtime/kernels/model_kernels.hpp"
+#include "runtime/problem/problem.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::planner {
 
@@ -49,7 +49,8 @@ struct Certificate {
 
 /// Bounds every constraint over each interval of SETTINGS (intervals, splits, form, order; tol >
 /// 0: adaptive bisection to tol). Never throws: a failure to bound, or a floating-point environment
-/// that cannot support sound bounds (runtime/fp_environment.hpp), is reported as not certified.
+/// that cannot support sound bounds (runtime/numeric/fp_environment.hpp), is reported as not
+/// certified.
 Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
                     const std::vector<Constraint>& constraints, const Discretisation& settings);
 

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/problem.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/problem/problem.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::planner {
 

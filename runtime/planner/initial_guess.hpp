@@ -26,7 +26,7 @@
 
 #include "frontend/model.hpp"
 #include "runtime/planner/nlp.hpp"
-#include "runtime/problem.hpp"
+#include "runtime/problem/problem.hpp"
 
 namespace safemotion::planner {
 

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "runtime/model_kernels.hpp"
+#include "runtime/kernels/model_kernels.hpp"
 #include "runtime/planner/setup.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::planner {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "runtime/input_ranges.hpp"
+#include "runtime/trajectory/input_ranges.hpp"
 
 namespace safemotion::planner {
 namespace {

@@ -31,11 +31,11 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/constraints.hpp"
-#include "runtime/interval_bound.hpp"
+#include "runtime/bound/constraints.hpp"
+#include "runtime/bound/interval_bound.hpp"
 #include "runtime/planner/boundary.hpp"
-#include "runtime/problem.hpp"
-#include "runtime/trajectory.hpp"
+#include "runtime/problem/problem.hpp"
+#include "runtime/trajectory/trajectory.hpp"
 
 namespace safemotion::planner {
 

@@ -23,14 +23,14 @@
 #include <string>
 #include <vector>
 
-#include "runtime/model_kernels.hpp"
+#include "runtime/kernels/model_kernels.hpp"
 #include "runtime/planner/boundary.hpp"
 #include "runtime/planner/certify.hpp"
 #include "runtime/planner/initial_guess.hpp"
 #include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/nlp.hpp"
-#include "runtime/problem.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/problem/problem.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::planner {
 

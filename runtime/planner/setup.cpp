@@ -8,7 +8,7 @@
 
 #include "codegen/model_hash.hpp"
 #include "frontend/errors.hpp"
-#include "runtime/trajectory_report.hpp"
+#include "runtime/bound/trajectory_report.hpp"
 
 namespace safemotion::planner {
 namespace {

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "frontend/model.hpp"
-#include "runtime/constraints.hpp"
-#include "runtime/model_kernels.hpp"
+#include "runtime/bound/constraints.hpp"
+#include "runtime/kernels/model_kernels.hpp"
 #include "runtime/planner/boundary.hpp"
 #include "runtime/planner/nlp.hpp"
-#include "runtime/problem.hpp"
+#include "runtime/problem/problem.hpp"
 
 namespace safemotion::planner {
 

@@ -1,5 +1,5 @@
-// JitKernels directly (runtime/jit/, docs/JIT.md), for the two-link pendulum, which no shipped
-// kernel set covers: a compile into an empty cache, a cache hit with the same bits, and an
+// JitKernels directly (runtime/kernels/jit/, docs/JIT.md), for the two-link pendulum, which no
+// shipped kernel set covers: a compile into an empty cache, a cache hit with the same bits, and an
 // entry whose checksum is right but whose object the backend rejects (a compile or load error),
 // reported and rebuilt, as is one whose code carries another model's canonical text.
 #include <gtest/gtest.h>
@@ -14,8 +14,8 @@
 #include "codegen/model_hash.hpp"
 #include "frontend/chain_builder.hpp"
 #include "frontend/urdf_loader.hpp"
-#include "runtime/jit/jit_kernels.hpp"
-#include "runtime/jit/kernel_cache.hpp"
+#include "runtime/kernels/jit/jit_kernels.hpp"
+#include "runtime/kernels/jit/kernel_cache.hpp"
 
 namespace safemotion::jit {
 namespace {

@@ -24,7 +24,7 @@ target_compile_definitions(test_form_enclosure PRIVATE
 gtest_discover_tests(test_form_enclosure TEST_PREFIX "enclosure." DISCOVERY_MODE PRE_TEST
                      NO_PRETTY_VALUES PROPERTIES LABELS enclosure TIMEOUT 300)
 
-# runtime/interval.hpp refuses every value-changing floating-point option the compiler reveals
+# runtime/numeric/interval.hpp refuses every value-changing floating-point option the compiler reveals
 # (-ffast-math and its parts), with gcc and with clang 14 where installed.
 find_program(SAFEMOTION_GXX NAMES g++-12 g++)
 find_program(SAFEMOTION_CLANGXX NAMES clang++-14 clang++)

@@ -1,4 +1,4 @@
-# runtime/interval.hpp must refuse to compile under every value-changing floating-point option
+# runtime/numeric/interval.hpp must refuse to compile under every value-changing floating-point option
 # the compiler reveals, and compile without them. Run as
 #   cmake -DCXX=<compiler> -DKIND=gcc|clang -DSOURCE_DIR=<repo> -DWORK_DIR=<dir> -P check_fp_flags.cmake
 # Each flag set is one compiler invocation (-fsyntax-only: the refusal is an #error). The flags a
@@ -30,7 +30,7 @@ endif()
 
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(probe "${WORK_DIR}/probe.cpp")
-file(WRITE "${probe}" "#include \"runtime/interval.hpp\"\n"
+file(WRITE "${probe}" "#include \"runtime/numeric/interval.hpp\"\n"
                       "int main() { return safemotion::Interval(1.0).lo == 1.0 ? 0 : 1; }\n")
 
 # Sets ${out_rc} and ${out_log} for compiling the probe with FLAGS (one string, space-separated).
@@ -55,8 +55,8 @@ endif()
 foreach(flags IN LISTS refused)
   compile_probe("${flags}" rc log)
   if(rc EQUAL 0)
-    string(APPEND failures "  ${flags}: compiled, but runtime/interval.hpp must refuse it\n")
-  elseif(NOT log MATCHES "runtime/interval.hpp (is not sound|needs IEEE 754)")
+    string(APPEND failures "  ${flags}: compiled, but runtime/numeric/interval.hpp must refuse it\n")
+  elseif(NOT log MATCHES "runtime/numeric/interval.hpp (is not sound|needs IEEE 754)")
     string(APPEND failures "  ${flags}: failed, but not by the header's #error:\n${log}\n")
   else()
     message(STATUS "${KIND}: refused ${flags}")

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 
 namespace interval_cases {
 

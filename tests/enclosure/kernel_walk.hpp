@@ -14,7 +14,7 @@
 
 #include "codegen/ir/ops.hpp"
 #include "codegen/ir/program.hpp"
-#include "runtime/interval_register.hpp"
+#include "runtime/numeric/interval_register.hpp"
 
 namespace safemotion::testing {
 

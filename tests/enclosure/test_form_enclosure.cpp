@@ -30,7 +30,8 @@
 // At a knot the span on the right gives the double value (BSpline::basis) while a piece ending
 // at the knot carries the polynomial of the span on the left; for degree 2, where q-ddot jumps
 // there, the piece check leaves that one point to the next piece. The bounders promise both
-// one-sided values at a knot (runtime/input_ranges.hpp, point 4), so their tests sample it.
+// one-sided values at a knot (runtime/trajectory/input_ranges.hpp, point 4), so their tests sample
+// it.
 //
 // SAFEMOTION_SEED overrides the seed (printed with every failure). SAFEMOTION_ENCLOSURE_SAMPLES
 // sets the points per kernel of the main test (default 524288: two kernels, over 10^6 points) and
@@ -51,14 +52,14 @@
 #include <vector>
 
 #include "frontend/errors.hpp"
-#include "runtime/constraints.hpp"
-#include "runtime/input_ranges.hpp"
-#include "runtime/interval_bound.hpp"
-#include "runtime/kernel_set.hpp"
-#include "runtime/model_kernels.hpp"
-#include "runtime/piece_enclosure.hpp"
-#include "runtime/trajectory.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/bound/constraints.hpp"
+#include "runtime/bound/interval_bound.hpp"
+#include "runtime/bound/piece_enclosure.hpp"
+#include "runtime/kernels/kernel_set.hpp"
+#include "runtime/kernels/model_kernels.hpp"
+#include "runtime/trajectory/input_ranges.hpp"
+#include "runtime/trajectory/trajectory.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::testing {
 namespace {

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "interval_cases.hpp"
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 
 namespace {
 
@@ -372,8 +372,8 @@ TEST(IntervalEdge, UnderflowOverflowAndSignedZero) {
   EXPECT_EQ(d, Interval(safemotion::fp::next_down(-1.0), safemotion::fp::next_up(1.0)));
 }
 
-// The SSE2 operations (runtime/interval.hpp, "Two code paths" in docs/INTERVALS.md) against the
-// scalar reference: the same bounds, except that a zero bound may differ in sign and that a
+// The SSE2 operations (runtime/numeric/interval.hpp, "Two code paths" in docs/INTERVALS.md) against
+// the scalar reference: the same bounds, except that a zero bound may differ in sign and that a
 // product bound may be an exact 0 where the reference stepped it to ±2^-1074 (zero factor).
 // Under SAFEMOTION_INTERVAL_SCALAR both sides are the scalar code and this is trivially true.
 TEST(IntervalEdge, FastPathsMatchScalarReference) {

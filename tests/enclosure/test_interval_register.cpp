@@ -1,4 +1,4 @@
-// IntervalReg (runtime/interval_register.hpp), the register form of the generated interval
+// IntervalReg (runtime/numeric/interval_register.hpp), the register form of the generated interval
 // kernels, against the Interval operations it mirrors, which test_interval_mpfi.cpp checks
 // against MPFI: over special and random operands every result must have the same bounds (a zero
 // bound may differ in sign), so containment carries over. Under directed rounding the results
@@ -10,7 +10,7 @@
 #include <cfenv>
 
 #include "interval_cases.hpp"
-#include "runtime/interval_register.hpp"
+#include "runtime/numeric/interval_register.hpp"
 
 namespace {
 

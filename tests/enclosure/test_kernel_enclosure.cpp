@@ -53,7 +53,7 @@
 #include "frontend/urdf_loader.hpp"
 #include "kernel_registry.hpp"
 #include "kernel_walk.hpp"
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 
 namespace safemotion::testing {
 namespace {
@@ -236,7 +236,8 @@ class ProgramWalk {
     s += "    operand " + describe(in.a, iv, dv) + "\n";
     if (codegen::info(in.op).arity > 1) s += "    operand " + describe(in.b, iv, dv) + "\n";
     s += "  reproduce: " + std::string(in.pair_slot >= 0 ? "sincos" : codegen::info(in.op).name) +
-         " (runtime/interval.hpp) on the operand interval(s) above; list the instructions with "
+         " (runtime/numeric/interval.hpp) on the operand interval(s) above; list the instructions "
+         "with "
          "safegen generate ... --dump-after sincos\n";
     return s;
   }
@@ -623,9 +624,9 @@ TEST_P(KernelEnclosure, EveryInstructionContainsSampledValues) {
           ++failures_;
           if (failures_ > kMaxReports) continue;
           ADD_FAILURE() << "instruction misses its value ("
-                        << (w == 0 ? "op-table rules, runtime/interval.hpp"
+                        << (w == 0 ? "op-table rules, runtime/numeric/interval.hpp"
                                    : "as the compiled kernel computes it, "
-                                     "runtime/interval_register.hpp")
+                                     "runtime/numeric/interval_register.hpp")
                         << "): " << context() << "\n"
                         << walk.blame(k, intervals, dv) << "  box (Interval{lo, hi} per input):\n"
                         << box_text(*km_, box) << "  point:\n"

@@ -13,8 +13,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "runtime/model_kernels.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/kernels/model_kernels.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::experiments::testing {
 

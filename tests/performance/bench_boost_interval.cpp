@@ -2,12 +2,12 @@
 // templated Newton-Euler of frontend/newton_euler.hpp evaluated with boost::numeric::interval,
 // against the generated interval kernel (hoap3_sagittal), in one run, on the same boxes:
 //
-//   BM_generated/NB       the generated interval kernel (runtime/interval.hpp arithmetic)
+//   BM_generated/NB       the generated interval kernel (runtime/numeric/interval.hpp arithmetic)
 //   BM_boost_widened/NB   newton_euler<boost::numeric::interval<double, P>> with P a rounding
-//                         policy that, like runtime/interval.hpp, computes in round-to-nearest and
-//                         steps each bound one double outward (sin/cos: libm widened by the same 4
-//                         steps as runtime/interval.hpp): sound in any rounding mode, no mode
-//                         switches
+//                         policy that, like runtime/numeric/interval.hpp, computes in
+//                         round-to-nearest and steps each bound one double outward (sin/cos: libm
+//                         widened by the same 4 steps as runtime/numeric/interval.hpp): sound in
+//                         any rounding mode, no mode switches
 //   BM_boost_std/NB       the same with Boost's own hardware-rounding policy,
 //                         save_state<rounded_transc_std<double>> (over rounded_arith_std<double>):
 //                         every operation switches the rounding mode (fesetround). Its sin/cos
@@ -16,13 +16,14 @@
 //                         so this row is for speed only; its boxes are checked for containment all
 //                         the same
 //
-// The boxes: the exact ranges of q, q-dot, q-ddot (runtime/input_ranges.hpp) of the reference
-// step (models/hoap3/reference_step.json) over NB equal sub-intervals of [0, 1], NB = 8 and 128:
-// the boxes the planner's bounder evaluates. Each iteration evaluates every one of the NB boxes.
-// Counters: the mean enclosure width over the boxes of the ZMP x (zmp_width_mm) and of the six
-// torques (torque_width_Nm), and the same as a ratio to the generated kernel's widths (width_x);
-// before the timed runs every enclosure is checked to contain the double kernel's value at 9
-// points of its sub-interval (the program exits 1 otherwise). docs/PERFORMANCE.md has the figures.
+// The boxes: the exact ranges of q, q-dot, q-ddot (runtime/trajectory/input_ranges.hpp) of the
+// reference step (models/hoap3/reference_step.json) over NB equal sub-intervals of [0, 1], NB = 8
+// and 128: the boxes the planner's bounder evaluates. Each iteration evaluates every one of the NB
+// boxes. Counters: the mean enclosure width over the boxes of the ZMP x (zmp_width_mm) and of the
+// six torques (torque_width_Nm), and the same as a ratio to the generated kernel's widths
+// (width_x); before the timed runs every enclosure is checked to contain the double kernel's value
+// at 9 points of its sub-interval (the program exits 1 otherwise). docs/PERFORMANCE.md has the
+// figures.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -35,11 +36,11 @@
 #include <vector>
 
 #include "frontend/newton_euler.hpp"
-#include "runtime/input_ranges.hpp"
-#include "runtime/interval.hpp"
-#include "runtime/interval_bound.hpp"
-#include "runtime/model_kernels.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/bound/interval_bound.hpp"
+#include "runtime/kernels/model_kernels.hpp"
+#include "runtime/numeric/interval.hpp"
+#include "runtime/trajectory/input_ranges.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::bench {
 namespace {
@@ -49,7 +50,7 @@ namespace bi = boost::numeric::interval_lib;
 /// The arithmetic half of a Boost rounding policy (the members rounded_arith_std has): round to
 /// nearest, then one double outward. The exact result of +, -, *, / and sqrt is within half an ulp
 /// of the rounded one (in any rounding mode, within one ulp), so the next double outward bounds it
-/// (runtime/interval.hpp, docs/INTERVALS.md). No rounding mode is read or set.
+/// (runtime/numeric/interval.hpp, docs/INTERVALS.md). No rounding mode is read or set.
 template <class T>
 struct widened_arith {
   static T down(const T& x) { return fp::next_down(x); }
@@ -78,11 +79,11 @@ struct widened_arith {
 };
 
 /// The transcendental half, on top of ARITH (as rounded_transc_std is on rounded_arith_std): libm's
-/// cos widened by detail::kLibmSteps steps and clamped to [-1, 1], as runtime/interval.hpp does.
-/// Boost's interval cos calls these on the endpoints of a monotone piece (its argument reduced by
-/// fmod with the arithmetic above) and its sin is cos(x - pi/2), so cos_down and cos_up are the
-/// only members Boost needs for sin and cos; the other functions (exp, tan, ...) are left out so
-/// that using one is a compile error rather than an unwidened result.
+/// cos widened by detail::kLibmSteps steps and clamped to [-1, 1], as runtime/numeric/interval.hpp
+/// does. Boost's interval cos calls these on the endpoints of a monotone piece (its argument
+/// reduced by fmod with the arithmetic above) and its sin is cos(x - pi/2), so cos_down and cos_up
+/// are the only members Boost needs for sin and cos; the other functions (exp, tan, ...) are left
+/// out so that using one is a compile error rather than an unwidened result.
 template <class T, class Arith = widened_arith<T>>
 struct widened_transc : Arith {
   T cos_down(const T& x) { return std::max(T(-1), fp::step_down(std::cos(x), detail::kLibmSteps)); }

@@ -34,7 +34,7 @@
 #include "frontend/urdf_loader.hpp"
 #include "hoap3_legs.h"
 #include "hoap3_sagittal.h"
-#include "runtime/interval.hpp"
+#include "runtime/numeric/interval.hpp"
 #include "tests/correctness/kdl_from_urdf.hpp"
 
 namespace safemotion::bench {

@@ -39,7 +39,7 @@ expect() {
   fi
 }
 
-problems=$src/tests/runtime/problems
+problems=$src/tests/runtime/problem/problems
 expect unknown_key 2 unknown_top_key.yaml discretization -- \
   plan "$problems/unknown_top_key.yaml" -o "$work/a.json"
 [ -e "$work/a.json" ] && fail "unknown_key: an output file was written"

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "runtime/model_kernels.hpp"
-#include "runtime/problem.hpp"
+#include "runtime/kernels/model_kernels.hpp"
+#include "runtime/problem/problem.hpp"
 
 namespace safemotion::planner::testing {
 

@@ -3,7 +3,7 @@
 // pieces must not drop it), through the natural form, the Taylor form (its intersection with the
 // natural one must not keep the valid half) and adaptive bisection (its queue must not misorder
 // a NaN key). And certification refuses a floating-point environment that cannot support sound
-// bounds (runtime/fp_environment.hpp).
+// bounds (runtime/numeric/fp_environment.hpp).
 //
 // The kernel set is synthetic: one joint, output 0 equal to q, the other outputs 0, poisoned on
 // request. Kernels are plain function pointers, so the poison is a global the tests set.
@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/fp_environment.hpp"
-#include "runtime/interval_bound.hpp"
+#include "runtime/bound/interval_bound.hpp"
+#include "runtime/numeric/fp_environment.hpp"
 #include "runtime/planner/certify.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 #if defined(__x86_64__)
 #include <xmmintrin.h>

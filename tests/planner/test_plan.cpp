@@ -12,7 +12,7 @@
 #include "frontend/errors.hpp"
 #include "runtime/planner/boundary.hpp"
 #include "runtime/planner/plan.hpp"
-#include "runtime/trajectory_file.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 #include "step_problem.hpp"
 
 namespace safemotion::planner {

@@ -106,7 +106,9 @@ TEST_F(VerifyIntegrity, RelaxedLimitsAreRefusedUnlessTheProblemFileIsGiven) {
       << r.err;
   // What is checked is the URDF's limit, not the file's.
   for (const Json& c : Json::parse(r.out)["constraints"])
-    if (c["name"] == "qd_max[l_knee]") EXPECT_EQ(c["limit"], 5.0);
+    if (c["name"] == "qd_max[l_knee]") {
+      EXPECT_EQ(c["limit"], 5.0);
+    }
 
   const CommandRun trusted =
       verify(doc, "relaxed_trusted.json", "--problem " + kSource + "/models/hoap3/step5cm.yaml");

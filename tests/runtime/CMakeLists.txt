@@ -1,19 +1,20 @@
-# Trajectory layer: B-splines, exact input ranges and Taylor series, the cyclic map, the
-# trajectory file, and matching the shipped kernels to a model. The oracle for sampled values is
+# The layers below the planner, one folder each as in runtime/: numeric/ (the floating-point
+# environment), trajectory/ (B-splines, exact input ranges and Taylor series, the cyclic map, the
+# trajectory file), kernels/ (matching the shipped kernels to a model), problem/ (problem files). The oracle for sampled values is
 # MPFR (Debian: libmpfr-dev, with GMP).
 find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 
 add_executable(test_runtime
-  test_bspline.cpp
-  test_input_ranges.cpp
-  test_trajectory.cpp
-  test_cyclic_map.cpp
-  test_trajectory_file.cpp
-  test_problem_file.cpp
-  test_model_kernels.cpp
-  test_fp_environment.cpp
+  numeric/test_fp_environment.cpp
+  trajectory/test_bspline.cpp
+  trajectory/test_input_ranges.cpp
+  trajectory/test_trajectory.cpp
+  trajectory/test_cyclic_map.cpp
+  trajectory/test_trajectory_file.cpp
+  kernels/test_model_kernels.cpp
+  problem/test_problem_file.cpp
 )
 target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR} ${MPFR_INCLUDE_DIR})
 target_link_libraries(test_runtime PRIVATE safemotion_shipped ${MPFR_LIBRARY} ${GMP_LIBRARY}

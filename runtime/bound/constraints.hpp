@@ -1,0 +1,75 @@
+// The planner's inequality constraints as affine functions of the signals (see
+// piece_enclosure.hpp), each required to satisfy g(s) <= limit for every s in [0, 1]: joint
+// position, velocity and torque limits, the ZMP inside the sole (as the ratio -n_y / f_z, or
+// ratio-free: x_min f_z + n_y <= 0 <= x_max f_z + n_y), and an optional swing-foot clearance.
+// Every ZMP form comes with the unilateral contact row f_z >= f_min, f_min > 0: the ZMP is only
+// defined, and the ratio-free rows only equivalent to it, while the ground pushes on the sole.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frontend/model.hpp"
+#include "runtime/bound/piece_enclosure.hpp"
+#include "runtime/kernels/kernel_set.hpp"
+
+namespace safemotion {
+
+struct Constraint {
+  std::string name;  // e.g. "torque_max[l_knee]", "zmp_x_max"
+  std::string kind;  // position, velocity, torque, zmp, contact, clearance
+  Affine g;
+  double limit = 0.0;  // g(s) <= limit
+};
+
+/// A polygon's corners (x, y) in a frame's z = 0 plane, metres.
+using Polygon = std::vector<std::pair<double, double>>;
+
+struct ConstraintOptions {
+  bool positions = true, velocities = true, torques = true;
+  std::optional<std::pair<double, double>> zmp_x, zmp_y;  // [min, max] in the root frame, metres
+  bool zmp_ratio_free = false;    // the ratio-free form instead of the ratio -n_y / f_z
+  double min_normal_force = 0.0;  // f_min (newtons): with any ZMP bound, f_z >= f_min > 0
+  /// The stance sole (root frame; convex, corners in either order): on a 3-D chain the ZMP stays
+  /// inside it (ratio-free rows, one per edge); planar chains use its x extent as zmp_x.
+  Polygon sole;
+  /// Coulomb friction mu > 0 at the stance sole: |f_x| <= mu f_z (planar chains); 3-D chains the
+  /// inner pyramid |f_x|, |f_y| <= (mu / sqrt 2) f_z, which lies inside the cone.
+  std::optional<double> friction;
+  std::optional<double> clearance;  // tip z >= clearance
+  /// The swing sole (tip frame): every corner's height in the root frame >= swing_clearance.
+  Polygon swing_sole;
+  double swing_clearance = 0.0;
+};
+
+/// True for at least three finite corners that make a convex polygon with an area (in either
+/// order): what a sole must be.
+bool is_convex_polygon(const Polygon& corners);
+
+/// True when any row needs the ground to push (a ZMP bound or friction): then f_z >= f_min > 0.
+bool has_contact_rows(const ConstraintOptions& o);
+
+/// Every constraint of the model's limits and the options, in a fixed order (per joint in chain
+/// order: position, then velocity, then torque; then ZMP (bounds, then sole edges), contact
+/// (normal force, friction), clearance (tip, then swing-sole corners). A joint whose
+/// velocity or effort limit is 0 (not given) gets no such constraint: callers refuse such models
+/// (planner::check_constraint_set). Throws InternalError for contact rows with f_min <= 0, a sole
+/// that is not a convex polygon, or friction <= 0 (the problem readers refuse them first).
+std::vector<Constraint> build_constraints(const Model& model, const KernelSet& kernels,
+                                          const ConstraintOptions& o);
+
+/// True when G depends on the joint accelerations: on q'' itself or on an output of the dynamics
+/// (torque, base wrench, ZMP, energy); the tip pose depends on q only.
+bool depends_on_acceleration(const Affine& g, int joints, const OutputLayout& layout);
+
+/// Signal numbers (piece_enclosure.hpp).
+inline int signal_q(int joint) { return joint; }
+inline int signal_qd(int n, int joint) { return n + joint; }
+inline int signal_qdd(int n, int joint) { return 2 * n + joint; }
+inline int signal_output(int n, int output) { return 3 * n + output; }
+
+/// The value of G at a point, from the signal values there.
+double evaluate_affine(const Affine& g, const std::vector<double>& signals);
+
+}  // namespace safemotion

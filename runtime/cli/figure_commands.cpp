@@ -1,0 +1,84 @@
+#include "runtime/cli/figure_commands.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include "runtime/experiments/stick_figure.hpp"
+#include "runtime/experiments/zmp_enclosure.hpp"
+#include "runtime/experiments/zmp_history.hpp"
+#include "runtime/kernels/kernel_set.hpp"
+
+namespace safemotion::experiments {
+
+Command add_zmp_history_experiment(CLI::App& experiment) {
+  auto o = std::make_shared<ZmpHistoryOptions>();
+  CLI::App* cmd = experiment.add_subcommand(
+      "zmp-history",
+      "figures 2 and 5: the ZMP of a classical plan (grid nodes) and a safe plan (interval boxes)");
+  cmd->add_option("--classical", o->classical, "classical plan (trajectory file)");
+  cmd->add_option("--safe", o->safe, "safe plan (trajectory file)");
+  cmd->add_option("-o", o->output_dir, "write NAME.{dat,md,gp,png,svg} here");
+  cmd->add_option("--name", o->name, "output file stem")->capture_default_str();
+  cmd->add_option("--samples", o->samples, "dense samples per curve")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1 << 22));
+  cmd->add_option("--grid", o->grid, "grid points N (default: the classical file's)")
+      ->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--intervals", o->intervals, "intervals K (default: the safe file's)")
+      ->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--splits", o->splits, "N_b (default: the safe file's)")
+      ->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--form", o->form, "inclusion form of the boxes (default: the safe file's)")
+      ->check(CLI::IsMember({"natural", "centered", "taylor"}));
+  cmd->add_option("--order", o->order, "Taylor order for --form taylor")
+      ->check(CLI::Range(1, kMaxTaylorOrder));
+  return {cmd, [o] { return run_zmp_history(*o, std::cout); }};
+}
+
+Command add_zmp_enclosure_experiment(CLI::App& experiment) {
+  auto o = std::make_shared<ZmpEnclosureOptions>();
+  CLI::App* cmd = experiment.add_subcommand(
+      "zmp-enclosure", "figure 4: the ZMP enclosure over K intervals for several N_b and forms");
+  cmd->add_option("--trajectory", o->trajectory, "trajectory file (JSON)")->capture_default_str();
+  cmd->add_option("-o", o->output_dir, "write NAME.{dat,md,gp,png,svg} here");
+  cmd->add_option("--name", o->name, "output file stem")->capture_default_str();
+  cmd->add_option("--intervals", o->intervals, "intervals K")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--splits", o->splits, "N_b values, e.g. 1,4,16,128")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--forms", o->forms, "forms (natural,centered,taylor2,...; default: all)")
+      ->delimiter(',');
+  cmd->add_option("--samples", o->samples, "dense samples of the ZMP")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1 << 22));
+  cmd->add_option("--reference-splits", o->reference_splits, "sub-intervals of the actual widths")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 1 << 20));
+  return {cmd, [o] { return run_zmp_enclosure(*o, std::cout); }};
+}
+
+Command add_stick_experiment(CLI::App& experiment) {
+  auto o = std::make_shared<StickOptions>();
+  CLI::App* cmd = experiment.add_subcommand(
+      "stick", "figures 3, 6 and 7: the motions as stick figures (filmstrip and animated SVG)");
+  cmd->add_option("--trajectory", o->trajectories, "trajectory file (one row each; repeat)")
+      ->required();
+  cmd->add_option("--label", o->labels, "a label per --trajectory (default: its method)");
+  cmd->add_option("-o", o->output_dir, "write NAME.{dat,md,gp,png,svg}, NAME_animated.svg here");
+  cmd->add_option("--name", o->name, "output file stem")->capture_default_str();
+  cmd->add_option("--frames", o->frames, "filmstrip frames per motion")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 64));
+  cmd->add_option("--keyframes", o->keyframes, "animation key frames per motion")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 2000));
+  cmd->add_option("--slowdown", o->slowdown, "animation: times slower than real time")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1000.0));
+  return {cmd, [o] { return run_stick(*o, std::cout); }};
+}
+
+}  // namespace safemotion::experiments

@@ -1,0 +1,40 @@
+// `safeplan plan`: one solve of a problem file, the trajectory written with its certificate, and
+// a human summary on stdout (design notes, section 8).
+#include <iostream>
+#include <memory>
+
+#include "runtime/cli/command.hpp"
+#include "runtime/cli/problem_flags.hpp"
+#include "runtime/planner/plan.hpp"
+#include "runtime/planner/summary.hpp"
+
+namespace safemotion {
+
+Command add_plan_command(CLI::App& app) {
+  struct Flags {
+    ProblemFlags problem;
+    std::string output;
+    bool verbose = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* cmd = app.add_subcommand("plan", "solve a planning problem (Ipopt) and certify it");
+  f->problem.add_to(*cmd);
+  cmd->add_option("-o,--output", f->output, "trajectory file to write (JSON)")->required();
+  cmd->add_flag("--verbose", f->verbose, "Ipopt's iteration log");
+  return {cmd, [f] {
+            const Problem p = f->problem.read();
+            const ModelWithKernels mk =
+                load_model_with_kernels(p.model, ".", p.source, shipped_kernels());
+            planner::PlanOptions options;
+            options.verbose = f->verbose;
+            const planner::PlanResult r = planner::plan(p, mk, options);
+            if (r.document) planner::write_plan(f->output, r);
+            std::ostream& out = r.exit_code == 0 ? std::cout : std::cerr;
+            out << planner::plan_summary(p, r);
+            out << "safeplan: " << r.message
+                << (r.document ? "; wrote " + f->output : "; nothing written") << "\n";
+            return r.exit_code;
+          }};
+}
+
+}  // namespace safemotion

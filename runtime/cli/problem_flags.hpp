@@ -1,0 +1,34 @@
+// The flags that override a problem file's fields (design notes, section 8): shared by every
+// command that solves problems, so `plan` and `multistart` accept the same ones.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/problem/problem.hpp"
+
+namespace safemotion {
+
+struct ProblemFlags {
+  std::string problem_file;  // PROBLEM (positional)
+  std::string method, cost, form;
+  int grid = 0, intervals = 0, splits = 0, order = 0, max_iterations = 0, restarts = -1;
+  double tol = -1, margin = -1;
+  std::optional<std::uint64_t> seed;
+  std::vector<double> duration;  // --duration MIN,MAX
+  bool allow_out_of_range_locks = false;
+
+  /// Registers PROBLEM and the override flags on COMMAND.
+  void add_to(CLI::App& command);
+  /// Reads the problem file and applies the flags given on the command line.
+  Problem read() const;
+};
+
+/// --allow-out-of-range-locks on COMMAND (also on the commands that read a trajectory file): a
+/// model.locks value outside the joint's URDF <limit> is otherwise a user error.
+void add_allow_out_of_range_locks(CLI::App& command, bool& allow);
+
+}  // namespace safemotion

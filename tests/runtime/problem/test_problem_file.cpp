@@ -1,0 +1,405 @@
+// The problem file: the shipped HOAP-3 steps parse to the paper's set-up, overrides of "all" and
+// per-joint limits land in Problem::limits, the URDF path resolves relative to the file, and
+// every malformed file in tests/runtime/problem/problems/ gives a UserError naming the file and the
+// key.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <iterator>
+#include <string>
+#include <utility>
+
+#include "frontend/errors.hpp"
+#include "runtime/problem/problem_file.hpp"
+
+namespace safemotion {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = SAFEMOTION_SOURCE_DIR;
+const std::string kHoap3Dir = kSource + "/models/hoap3";
+const std::string kProblemsDir = kSource + "/tests/runtime/problem/problems";
+
+// A problem from YAML text, with the URDF path relative to models/hoap3.
+Problem parse_text(const std::string& text) {
+  return parse_problem(YAML::Load(text), "inline.yaml", kHoap3Dir);
+}
+
+const char* const kModel = "model: {urdf: hoap3.urdf, root: l_sole, tip: r_sole}\n";
+
+// The message of the UserError `f` throws ("" when it throws none).
+template <typename F>
+std::string user_error(F f) {
+  try {
+    f();
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_paper_step(const Problem& p, double step, int intervals) {
+  EXPECT_EQ(p.model.urdf, (fs::path(kHoap3Dir) / "hoap3.urdf").lexically_normal().string());
+  EXPECT_EQ(p.model.root, "l_sole");
+  EXPECT_EQ(p.model.tip, "r_sole");
+  EXPECT_EQ(p.model.plane, "sagittal");
+  EXPECT_TRUE(p.model.locks.empty());
+  EXPECT_TRUE(p.model.joints.empty());  // filled in once the model is built
+  EXPECT_EQ(p.degree, 3);
+  EXPECT_EQ(p.control_points, 4);
+  EXPECT_EQ(p.cyclic, CyclicMode::Mirror);
+  ASSERT_TRUE(p.start.x && p.start.z && p.start.pitch);
+  EXPECT_EQ(*p.start.x, -step);
+  EXPECT_EQ(*p.start.z, 0.0);
+  EXPECT_EQ(*p.start.pitch, 0.0);
+  EXPECT_FALSE(p.start.y || p.start.roll || p.start.yaw);
+  ASSERT_TRUE(p.end.x && p.end.z && p.end.pitch);
+  EXPECT_EQ(*p.end.x, step);
+  EXPECT_EQ(*p.end.z, 0.0);
+  EXPECT_EQ(*p.end.pitch, 0.0);
+  EXPECT_FALSE(p.end.y || p.end.roll || p.end.yaw);
+  EXPECT_EQ(p.duration, std::make_pair(0.01, 3.0));
+  EXPECT_TRUE(p.limits.empty());  // the URDF's limits (models/hoap3/README.md)
+  ASSERT_TRUE(p.zmp_x);
+  EXPECT_EQ(*p.zmp_x, std::make_pair(-0.04, 0.068));
+  EXPECT_FALSE(p.zmp_y);
+  EXPECT_TRUE(p.zmp_ratio_free);
+  EXPECT_FALSE(p.clearance);
+  EXPECT_EQ(p.cost, CostKind::Time);
+  EXPECT_EQ(p.discretisation.method, MethodKind::Safe);
+  EXPECT_EQ(p.discretisation.grid, 15);
+  EXPECT_EQ(p.discretisation.intervals, intervals);
+  EXPECT_EQ(p.discretisation.splits, 128);
+  EXPECT_EQ(p.discretisation.form, "natural");
+  EXPECT_EQ(p.solver.tol, 1e-8);
+  EXPECT_EQ(p.solver.max_iterations, 500);
+  EXPECT_EQ(p.solver.restarts, 1);
+  EXPECT_EQ(p.solver.margin, 1e-6);
+  EXPECT_EQ(p.seed, 1u);
+}
+
+TEST(ProblemFile, ShippedFiveCentimetreStep) {
+  const std::string path = kHoap3Dir + "/step5cm.yaml";
+  const Problem p = read_problem_file(path);
+  EXPECT_EQ(p.source, path);
+  expect_paper_step(p, 0.05, 5);
+}
+
+TEST(ProblemFile, ShippedSevenCentimetreStep) {
+  // Section IV-D of the paper: the 7 cm step was planned over 10 intervals.
+  expect_paper_step(read_problem_file(kHoap3Dir + "/step7cm.yaml"), 0.07, 10);
+}
+
+TEST(ProblemFile, OnlyTheModelIsRequiredAndTheRestDefaults) {
+  const Problem p = parse_text(kModel);
+  const Problem defaults;
+  EXPECT_EQ(p.model.plane, "none");
+  EXPECT_EQ(p.degree, defaults.degree);
+  EXPECT_EQ(p.control_points, defaults.control_points);
+  EXPECT_EQ(p.cyclic, defaults.cyclic);
+  EXPECT_EQ(p.duration, defaults.duration);
+  EXPECT_FALSE(p.zmp_x || p.zmp_y || p.clearance);
+  EXPECT_EQ(p.discretisation.splits, defaults.discretisation.splits);
+  EXPECT_EQ(p.discretisation.order, defaults.discretisation.order);
+  EXPECT_EQ(p.solver.max_iterations, defaults.solver.max_iterations);
+  EXPECT_EQ(p.seed, defaults.seed);
+}
+
+TEST(ProblemFile, EveryKeyIsRead) {
+  const Problem p = parse_text(std::string(kModel) + R"(
+trajectory: {degree: 4, control_points: 7, cyclic: none}
+boundary:
+  start: {x: 1, y: 2, z: 3, roll: 4, pitch: 5, yaw: 6}
+  end: {}
+duration: [0.5, 2.5]
+zmp: {x: [-0.1, 0.1], y: [-0.02, 0.03], form: ratio}
+contact: {normal_min: 42.5}
+clearance: 0.01
+cost: energy
+discretisation: {method: classical, grid: 30, intervals: 8, splits: 64, form: taylor, order: 3,
+                 tol: 1.0e-4}
+solver: {tol: 1.0e-6, max_iterations: 50, restarts: 0, margin: 0}
+seed: 18446744073709551615
+)");
+  EXPECT_EQ(p.degree, 4);
+  EXPECT_EQ(p.control_points, 7);
+  EXPECT_EQ(p.cyclic, CyclicMode::None);
+  EXPECT_EQ(p.start.x, 1.0);
+  EXPECT_EQ(p.start.y, 2.0);
+  EXPECT_EQ(p.start.z, 3.0);
+  EXPECT_EQ(p.start.roll, 4.0);
+  EXPECT_EQ(p.start.pitch, 5.0);
+  EXPECT_EQ(p.start.yaw, 6.0);
+  EXPECT_FALSE(p.end.x || p.end.y || p.end.z || p.end.roll || p.end.pitch || p.end.yaw);
+  EXPECT_EQ(p.duration, std::make_pair(0.5, 2.5));
+  EXPECT_EQ(p.zmp_x, std::make_pair(-0.1, 0.1));
+  EXPECT_EQ(p.zmp_y, std::make_pair(-0.02, 0.03));
+  EXPECT_FALSE(p.zmp_ratio_free);
+  ASSERT_TRUE(p.normal_min.has_value());
+  EXPECT_EQ(p.normal_min->value, 42.5);
+  EXPECT_FALSE(p.normal_min->fraction_of_weight);
+  EXPECT_EQ(p.clearance, 0.01);
+  EXPECT_EQ(p.cost, CostKind::Energy);
+  EXPECT_EQ(p.discretisation.method, MethodKind::Classical);
+  EXPECT_EQ(p.discretisation.grid, 30);
+  EXPECT_EQ(p.discretisation.intervals, 8);
+  EXPECT_EQ(p.discretisation.splits, 64);
+  EXPECT_EQ(p.discretisation.form, "taylor");
+  EXPECT_EQ(p.discretisation.order, 3);
+  EXPECT_EQ(p.discretisation.tol, 1e-4);
+  EXPECT_EQ(p.solver.tol, 1e-6);
+  EXPECT_EQ(p.solver.max_iterations, 50);
+  EXPECT_EQ(p.solver.restarts, 0);
+  EXPECT_EQ(p.solver.margin, 0.0);
+  EXPECT_EQ(p.seed, 18446744073709551615u);
+}
+
+TEST(ProblemFile, NormalForceMinimumAsAPercentageOfTheWeight) {
+  const Problem p = parse_text(std::string(kModel) + "zmp: {x: [-0.04, 0.068]}\n" +
+                               "contact: {normal_min: 50%}\n");
+  ASSERT_TRUE(p.normal_min.has_value());
+  EXPECT_EQ(p.normal_min->value, 0.5);
+  EXPECT_TRUE(p.normal_min->fraction_of_weight);
+  EXPECT_FALSE(parse_text(kModel).normal_min.has_value());
+}
+
+TEST(ProblemFile, LimitOverridesForAllJointsAndPerJoint) {
+  const Problem p = parse_text(std::string(kModel) + R"(
+limits:
+  all: {velocity: 4, effort: 1.5}
+  l_knee: {effort: 2, lower: -0.01}
+  r_knee: {lower: -0.5, upper: 2.5, velocity: 6, effort: 2}
+)");
+  ASSERT_EQ(p.limits.size(), 3u);
+  const LimitOverride& all = p.limits.at("*");
+  EXPECT_FALSE(all.lower || all.upper);
+  EXPECT_EQ(all.velocity, 4.0);
+  EXPECT_EQ(all.effort, 1.5);
+  const LimitOverride& l_knee = p.limits.at("l_knee");
+  EXPECT_EQ(l_knee.lower, -0.01);
+  EXPECT_FALSE(l_knee.upper || l_knee.velocity);  // from "all" or the URDF, by the caller
+  EXPECT_EQ(l_knee.effort, 2.0);
+  const LimitOverride& r_knee = p.limits.at("r_knee");
+  EXPECT_EQ(r_knee.lower, -0.5);
+  EXPECT_EQ(r_knee.upper, 2.5);
+  EXPECT_EQ(r_knee.velocity, 6.0);
+  EXPECT_EQ(r_knee.effort, 2.0);
+  // A joint's own bound replaces the one from "all": only the combination must be ordered.
+  const Problem q = parse_text(
+      std::string(kModel) + "limits: {all: {lower: 1, upper: 2}, l_knee: {lower: 0, upper: 0.5}}");
+  EXPECT_EQ(q.limits.at("l_knee").upper, 0.5);
+}
+
+TEST(ProblemFile, LocksKeepFileOrder) {
+  const Problem p = parse_text(
+      "model: {urdf: hoap3.urdf, root: l_sole, tip: r_sole, "
+      "locks: {r_hip_yaw: 0.1, l_hip_yaw: -0.2, a_joint: 0}}");
+  ASSERT_EQ(p.model.locks.size(), 3u);
+  EXPECT_EQ(p.model.locks[0], std::make_pair(std::string("r_hip_yaw"), 0.1));
+  EXPECT_EQ(p.model.locks[1], std::make_pair(std::string("l_hip_yaw"), -0.2));
+  EXPECT_EQ(p.model.locks[2], std::make_pair(std::string("a_joint"), 0.0));
+}
+
+TEST(ProblemFile, UrdfResolvesRelativeToTheFileAndIsNormal) {
+  const Problem p =
+      parse_problem(YAML::Load("model: {urdf: ../hoap3/./hoap3.urdf, root: l_sole, tip: r_sole}"),
+                    "x.yaml", kHoap3Dir);
+  EXPECT_EQ(p.model.urdf, (fs::path(kHoap3Dir) / "hoap3.urdf").lexically_normal().string());
+  // An absolute path is kept; the base directory does not matter.
+  const std::string absolute = kSource + "/models/test/pendulum2.urdf";
+  const Problem q = parse_problem(YAML::Load("model: {urdf: '" + absolute + "', root: a, tip: b}"),
+                                  "x.yaml", "/nonexistent");
+  EXPECT_EQ(q.model.urdf, fs::path(absolute).lexically_normal().string());
+  // Read from a file, the base is the file's directory (tests/runtime/problem/problems here).
+  const std::string message =
+      user_error([] { read_problem_file(kProblemsDir + "/model_urdf_not_found.yaml"); });
+  EXPECT_NE(message.find((fs::path(kProblemsDir) / "no_such_robot.urdf").string()),
+            std::string::npos)
+      << message;
+}
+
+TEST(ProblemFile, MessagesGiveLineAndColumn) {
+  const std::string path = kProblemsDir + "/duration_inverted.yaml";
+  EXPECT_EQ(user_error([&] { read_problem_file(path); }),
+            path + ":6:11: duration: expected [min, max] with 0 < min < max (seconds), got [2, 1]");
+  const std::string nested = kProblemsDir + "/unknown_nested_key.yaml";
+  EXPECT_EQ(user_error([&] { read_problem_file(nested); }),
+            nested + ":8:3: discretisation.splts: unknown key; hint: did you mean splits?");
+}
+
+TEST(ProblemFile, UnknownKeyWithoutANearMissListsTheKeys) {
+  const std::string message =
+      user_error([] { parse_text(std::string(kModel) + "solver: {fancy: 1}"); });
+  EXPECT_NE(message.find("inline.yaml:2:10: solver.fancy: unknown key; hint: the keys in solver "
+                         "are tol, max_iterations, restarts and margin"),
+            std::string::npos)
+      << message;
+}
+
+TEST(ProblemFile, DefaultControlPointsTooFewForTheDegree) {
+  const std::string message =
+      user_error([] { parse_text(std::string(kModel) + "trajectory: {degree: 5}"); });
+  EXPECT_NE(message.find("trajectory.control_points: expected at least degree + 1 = 6, got 4 "
+                         "(the default)"),
+            std::string::npos)
+      << message;
+}
+
+TEST(ProblemFile, ContinuityConditions) {
+  const Problem p = parse_text(std::string(kModel) +
+                               "trajectory: {control_points: 6, cyclic: periodic}\n"
+                               "boundary: {rest: true}\n");
+  EXPECT_EQ(p.cyclic, CyclicMode::Periodic);
+  EXPECT_EQ(p.rest_order, 1);
+  EXPECT_EQ(parse_text(kModel).rest_order, 0);
+  const Problem q = parse_text(std::string(kModel) +
+                               "trajectory: {control_points: 7, cyclic: none}\n"
+                               "boundary: {rest: true, rest_acceleration: true}\n");
+  EXPECT_EQ(q.cyclic, CyclicMode::None);
+  EXPECT_EQ(q.rest_order, 2);
+  EXPECT_EQ(parse_text(std::string(kModel) + "boundary: {rest: false}\n").rest_order, 0);
+}
+
+TEST(ProblemFile, DefaultControlPointsTooFewForRest) {
+  const std::string message =
+      user_error([] { parse_text(std::string(kModel) + "boundary: {rest: true}"); });
+  EXPECT_NE(message.find("trajectory.control_points: expected at least 5 for cyclic mirror and "
+                         "boundary.rest"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("got 4 (the default)"), std::string::npos) << message;
+  const std::string acceleration = user_error([] {
+    parse_text(std::string(kModel) +
+               "trajectory: {control_points: 6}\nboundary: {rest: true, rest_acceleration: true}");
+  });
+  EXPECT_NE(acceleration.find("trajectory.control_points: expected at least 7"), std::string::npos)
+      << acceleration;
+}
+
+TEST(ProblemFile, FileThatCannotBeRead) {
+  const std::string missing = kProblemsDir + "/does_not_exist.yaml";
+  const std::string message = user_error([&] { read_problem_file(missing); });
+  EXPECT_EQ(
+      message.rfind(missing + ": (file): expected a readable problem file, got cannot open", 0), 0u)
+      << message;
+  EXPECT_NE(user_error([] { read_problem_file(kProblemsDir); }).find("a directory"),
+            std::string::npos);
+}
+
+struct Malformed {
+  const char* file;  // in tests/runtime/problem/problems, without .yaml
+  const char* text;  // part of the message, starting with the key path
+};
+
+class MalformedProblem : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(MalformedProblem, GivesUserErrorNamingFileAndKey) {
+  const Malformed& m = GetParam();
+  const std::string path = kProblemsDir + "/" + m.file + ".yaml";
+  const std::string message = user_error([&] { read_problem_file(path); });
+  ASSERT_FALSE(message.empty()) << path << " was accepted";
+  EXPECT_EQ(message.rfind(path, 0), 0u) << message;  // the file name first
+  EXPECT_NE(message.find(std::string(": ") + m.text), std::string::npos)
+      << "message: " << message << "\nwanted:  " << m.text;
+}
+
+// clang-format off
+const Malformed kMalformed[] = {
+    {"unknown_top_key", "discretization: unknown key; hint: did you mean discretisation?"},
+    {"unknown_nested_key", "discretisation.splts: unknown key; hint: did you mean splits?"},
+    {"unknown_pose_key", "boundary.start.pich: unknown key; hint: did you mean pitch?"},
+    {"duplicate_key", "cost: duplicate key (first given at line 6)"},
+    {"duration_inverted", "duration: expected [min, max] with 0 < min < max (seconds), got [2, 1]"},
+    {"duration_scalar", "duration: expected [min, max] with 0 < min < max (seconds), got '3'"},
+    {"duration_zero_min", "duration: expected [min, max] with 0 < min < max (seconds), got [0, 1]"},
+    {"clearance_not_number", "clearance: expected a number (metres), got 'abc'"},
+    {"infinite_number",
+     "clearance: expected a number (metres), got '.inf'; hint: numbers must be finite"},
+    {"boundary_quoted_number",
+     "boundary.end.x: expected a number, got '0.05'; hint: quoted values are strings"},
+    {"degree_zero", "trajectory.degree: expected an integer from 1 to 20, got '0'"},
+    {"control_points_too_few",
+     "trajectory.control_points: expected at least degree + 1 = 4, got '3'"},
+    {"cyclic_unknown",
+     "trajectory.cyclic: expected one of mirror, periodic or none, got 'mirrored'; hint: did you "
+     "mean mirror?"},
+    {"periodic_too_few",
+     "trajectory.control_points: expected at least 4 for cyclic periodic (the end conditions fix "
+     "3 per joint, one must be free), got 3; hint: raise trajectory.control_points to 4"},
+    {"rest_periodic_too_few",
+     "trajectory.control_points: expected at least 5 for cyclic periodic and boundary.rest (the "
+     "end conditions fix 4 per joint, one must be free), got 4; hint: raise "
+     "trajectory.control_points to 5"},
+    {"rest_not_boolean", "boundary.rest: expected one of false or true, got 'yes'"},
+    {"rest_acceleration_without_rest",
+     "boundary.rest_acceleration: expected rest_acceleration together with boundary.rest: true, "
+     "got true without it"},
+    {"model_missing_urdf",
+     "model.urdf: expected a path to the URDF file, got nothing (the key is missing)"},
+    {"model_urdf_not_found",
+     "model.urdf: expected an existing URDF file (relative to the problem file's directory), "
+     "got 'no_such_robot.urdf'"},
+    {"model_plane_unknown", "model.plane: expected one of sagittal or none, got 'coronal'"},
+    {"model_not_mapping", "model: expected a mapping, got '../../../../models/hoap3/hoap3.urdf'"},
+    {"model_lock_not_number", "model.locks.l_hip_yaw: expected a number, got 'straight'"},
+    {"limits_lower_above_upper", "limits.l_knee: expected lower < upper, got lower 1, upper 0.5"},
+    {"limits_negative_velocity", "limits.all.velocity: expected a number > 0 (rad/s or m/s), got -5"},
+    {"limits_unknown_field", "limits.l_knee.efort: unknown key; hint: did you mean effort?"},
+    {"limits_conflict_with_all",
+     "limits.l_knee: expected lower < upper (with the values from limits.all), got lower 0, "
+     "upper -0.5"},
+    {"limits_star", "limits.*: expected a joint name or all, got '*'; hint: write all"},
+    {"zmp_inverted",
+     "zmp.x: expected [min, max] with min < max (metres, root frame), got [0.068, -0.04]"},
+    {"zmp_no_bounds", "zmp: expected bounds x, y or both, got neither"},
+    {"zmp_form_unknown",
+     "zmp.form: expected one of ratio or ratio_free, got 'ratio-free'; hint: did you mean "
+     "ratio_free?"},
+    {"contact_normal_min_zero",
+     "contact.normal_min: expected a force > 0 in newtons, or a percentage of the robot's weight "
+     "in (0%, 100%], got 0"},
+    {"contact_normal_min_percent_over",
+     "contact.normal_min: expected a force > 0 in newtons, or a percentage of the robot's weight "
+     "in (0%, 100%], got 150"},
+    {"contact_normal_min_text",
+     "contact.normal_min: expected a force > 0 in newtons, or a percentage of the robot's weight "
+     "in (0%, 100%], got 'half'"},
+    {"cost_unknown", "cost: expected one of time or energy, got 'speed'"},
+    {"method_unknown", "discretisation.method: expected one of classical or safe, got 'exact'"},
+    {"grid_too_small", "discretisation.grid: expected an integer >= 2, got '1'"},
+    {"splits_not_integer", "discretisation.splits: expected an integer >= 1, got '12.5'"},
+    {"order_too_high", "discretisation.order: expected an integer from 1 to 4, got '5'"},
+    {"discretisation_tol_negative", "discretisation.tol: expected a number >= 0, got -0.001"},
+    {"solver_tol_zero", "solver.tol: expected a number > 0, got 0"},
+    {"solver_iterations_text", "solver.max_iterations: expected an integer >= 1, got 'many'"},
+    {"solver_restarts_negative", "solver.restarts: expected an integer >= 0, got '-1'"},
+    {"seed_negative", "seed: expected a non-negative integer, got '-1'"},
+    {"top_level_list", "(document): expected a mapping (the problem's keys), got [model, cost]"},
+    {"syntax_error", "(document): expected valid YAML, got "},
+    {"empty", "(document): expected a mapping (the problem's keys), got nothing"},
+    {"two_documents", "(document): expected one YAML document, got 2 documents"},
+};
+// clang-format on
+
+INSTANTIATE_TEST_SUITE_P(Files, MalformedProblem, ::testing::ValuesIn(kMalformed),
+                         [](const ::testing::TestParamInfo<Malformed>& info) {
+                           return std::string(info.param.file);
+                         });
+
+TEST(ProblemFile, EveryMalformedFileIsTested) {
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(kProblemsDir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const std::string stem = entry.path().stem().string();
+    bool listed = false;
+    for (const Malformed& m : kMalformed) listed = listed || stem == m.file;
+    EXPECT_TRUE(listed) << entry.path() << " has no expected message";
+  }
+  EXPECT_EQ(files, std::size(kMalformed));
+}
+
+}  // namespace
+}  // namespace safemotion

@@ -1,1 +1,0 @@
-model: ../../../models/hoap3/hoap3.urdf
