@@ -11,8 +11,11 @@ endif()
 option(SAFEMOTION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SAFEMOTION_BUILD_TESTS "Build the test suite (needs GoogleTest, KDL, MPFI)" ON)
 
-# Never -ffast-math; no contraction so results are reproducible across compilers.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# Never -ffast-math or any part of it: -fno-fast-math comes after CMAKE_CXX_FLAGS on every compile
+# line and switches them all off again (clang reveals -freciprocal-math, -fassociative-math,
+# -fno-signed-zeros to no macro, so runtime/numeric/interval.hpp cannot refuse them itself). No
+# contraction, so results are reproducible across compilers.
+add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
 if(SAFEMOTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

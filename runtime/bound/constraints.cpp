@@ -26,16 +26,19 @@ struct HalfPlane {
 };
 
 std::vector<HalfPlane> inner_half_planes(const Polygon& sole) {
+  if (!is_convex_polygon(sole))
+    throw InternalError("build_constraints: the sole is not a convex polygon with an area");
+  // The turning direction from the cross products of consecutive edges (the same test as
+  // is_convex_polygon, which every reader applies): > 0 counter-clockwise.
   const size_t k = sole.size();
-  double area2 = 0.0;  // twice the signed area: > 0 for counter-clockwise corners
-  for (size_t i = 0; i < k; ++i) {
+  double turn = 0.0;
+  for (size_t i = 0; i < k && turn == 0.0; ++i) {
     const auto& [x0, y0] = sole[i];
     const auto& [x1, y1] = sole[(i + 1) % k];
-    area2 += x0 * y1 - x1 * y0;
+    const auto& [x2, y2] = sole[(i + 2) % k];
+    turn = (x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1);
   }
-  if (!is_convex_polygon(sole) || !(std::fabs(area2) > 0.0))
-    throw InternalError("build_constraints: the sole is not a convex polygon with an area");
-  const double orientation = area2 > 0.0 ? 1.0 : -1.0;
+  const double orientation = turn > 0.0 ? 1.0 : -1.0;
   std::vector<HalfPlane> out;
   for (size_t i = 0; i < k; ++i) {
     const auto& [x0, y0] = sole[i];

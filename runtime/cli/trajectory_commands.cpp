@@ -105,7 +105,7 @@ Command add_bound_command(CLI::App& app) {
 
 Command add_verify_command(CLI::App& app) {
   struct Flags {
-    std::string file, problem;
+    std::string file, problem, urdf;
     int samples = 100000;
     bool allow_out_of_range_locks = false;
   };
@@ -117,12 +117,21 @@ Command add_verify_command(CLI::App& app) {
   cmd->add_option("--problem", f->problem,
                   "check the constraints of this problem file (one you trust) instead of those "
                   "the trajectory states");
+  cmd->add_option("--urdf", f->urdf,
+                  "check against this URDF (the robot you mean) instead of the one the "
+                  "trajectory names");
   add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
             TrajectoryDocument doc = read_trajectory_file(f->file);
             doc.model.allow_out_of_range_locks = f->allow_out_of_range_locks;
+            if (!f->urdf.empty())
+              doc.model.urdf = std::filesystem::absolute(f->urdf).lexically_normal().string();
             const std::string dir = std::filesystem::path(f->file).parent_path().string();
             Model model = load_chain_model(doc.model, dir.empty() ? "." : dir, f->file);
+            // Which robot the verdict is about: the file names it unless --urdf does.
+            std::cerr << "verify: against " << model.urdf_path << " (model sha256 "
+                      << codegen::model_hash(model)
+                      << (f->urdf.empty() ? ", named by the file" : "") << ")\n";
             // A certificate made for another model is void: say so before any kernel is
             // looked up or compiled for this one.
             if (const std::string stale = planner::stale_model_hash(doc, model); !stale.empty()) {

@@ -14,6 +14,10 @@ std::string text_of(const Json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
 }
 
+bool is_sha256(const std::string& s) {
+  return s.size() == 64 && s.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
 Json hash_json(const std::string& recorded, const std::string& current) {
   Json j = {{"file", recorded.empty() ? Json(nullptr) : Json(recorded)}, {"current", current}};
   j["match"] = recorded.empty() ? Json(nullptr) : Json(recorded == current);
@@ -31,11 +35,16 @@ std::string claim_problem(const Json& cert, const std::vector<Constraint>& state
   std::map<std::string, double> limit;
   for (const Constraint& c : stated) limit[c.name] = c.limit;
   std::map<std::string, std::set<long>> seen;
+  std::map<long, std::pair<double, double>> span;  // interval -> [from, to], the same for all rows
   for (const Json& e : cert["entries"]) {
     if (!e.is_object() || !e.contains("constraint") || !e["constraint"].is_string() ||
         !e.contains("bound") || !e["bound"].is_number() || !e.contains("limit") ||
-        !e["limit"].is_number() || !e.contains("interval") || !e["interval"].is_number_integer())
+        !e["limit"].is_number() || !e.contains("interval") || !e["interval"].is_number_integer() ||
+        !e.contains("from") || !e["from"].is_number() || !e.contains("to") || !e["to"].is_number())
       return "a malformed entry " + e.dump();
+    const std::pair<double, double> ft{e["from"].get<double>(), e["to"].get<double>()};
+    const auto [where, fresh] = span.emplace(e["interval"].get<long>(), ft);
+    if (!fresh && where->second != ft) return "two spans for interval " + e["interval"].dump();
     const std::string name = e["constraint"].get<std::string>();
     const auto it = limit.find(name);
     if (it == limit.end()) return "an entry for " + name + ", which the file does not state";
@@ -53,6 +62,15 @@ std::string claim_problem(const Json& cert, const std::vector<Constraint>& state
       return "no entry for " + c.name + " on some of the " + std::to_string(intervals) +
              " intervals";
   }
+  // The intervals tile [0, 1]: from 0, each ending where the next begins, to 1.
+  double at = 0.0;
+  for (const auto& [k, ft] : span) {
+    if (ft.first != at || !(ft.second > ft.first))
+      return "intervals that do not tile [0, 1] (interval " + std::to_string(k) + " is [" +
+             Json(ft.first).dump() + ", " + Json(ft.second).dump() + "])";
+    at = ft.second;
+  }
+  if (at != 1.0) return "intervals that end at " + Json(at).dump() + ", not 1";
   return "";
 }
 
@@ -79,8 +97,9 @@ Integrity check_integrity(const TrajectoryDocument& doc, const ModelWithKernels&
   const Json& cert = doc.extra.contains("certificate") ? doc.extra["certificate"] : empty;
   const std::string model_file = text_of(cert, "model_hash");
   const std::string model_now = codegen::model_hash(mk.model);
+  out.report["model"] = {{"urdf", mk.model.urdf_path}, {"hash", model_now}};
   const std::string set_file = text_of(cert, "constraints_hash");
-  const std::string set_now = constraint_set_hash(constraints.stated);
+  const std::string set_now = constraint_set_hash(constraints.stated, constraints.problem);
   out.report["model_hash"] = hash_json(model_file, model_now);
   out.report["constraints_hash"] = hash_json(set_file, set_now);
   if (!model_file.empty() && model_file != model_now) {
@@ -95,8 +114,21 @@ Integrity check_integrity(const TrajectoryDocument& doc, const ModelWithKernels&
     if (!trusted) out.ok = false;
     out.problems.push_back(line);
   }
-  if (claims_certified(doc.extra)) {
-    const std::string why = claim_problem(cert, constraints.stated);
+  // A hash that is there must be one: a wrong type or form is a tampered file, not an old one.
+  for (const char* key : {"model_hash", "constraints_hash"}) {
+    if (!cert.is_object() || !cert.contains(key)) continue;
+    if (!is_sha256(text_of(cert, key))) {
+      out.ok = false;
+      out.problems.push_back(std::string("certificate.") + key + " is not a SHA-256 (" +
+                             cert[key].dump() + ")");
+    }
+  }
+  if (trusted) {
+    out.report["claim"] = "not checked: the given problem file's constraints are checked instead";
+  } else if (claims_certified(doc.extra)) {
+    std::string why = claim_problem(cert, constraints.stated);
+    if (why.empty() && (model_file.empty() || set_file.empty()))
+      why = "no model_hash and constraints_hash to say what it was made for";
     out.report["claim"] = why.empty() ? "certified, and the certificate supports it" : why;
     if (!why.empty()) {
       out.ok = false;

@@ -139,7 +139,7 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   extra["solver"] = solver_json(r, nlp, settings);
   Json cert = certificate_json(*r.certificate, r.constraints);
   cert["model_hash"] = codegen::model_hash(mk.model);
-  cert["constraints_hash"] = constraint_set_hash(r.constraints);
+  cert["constraints_hash"] = constraint_set_hash(r.constraints, extra["problem"]);
   if (!safe) cert["note"] = "computed for a classical plan; not required for its status";
   extra["certificate"] = cert;
   extra["dense_check"] = dense_json(*r.dense, r.constraints);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "codegen/model_hash.hpp"
+#include "codegen/text_escape.hpp"
 #include "frontend/errors.hpp"
 #include "runtime/bound/trajectory_report.hpp"
 
@@ -172,14 +173,18 @@ void check_constraint_set(const std::vector<Constraint>& constraints, const Mode
         "a degree-1 spline's velocity jumps at every knot: its acceleration is impulsive there"));
 }
 
-std::string constraint_set_hash(const std::vector<Constraint>& constraints) {
+std::string constraint_set_hash(const std::vector<Constraint>& constraints, const Json& problem) {
   std::ostringstream text;
   text << std::hexfloat;
   for (const Constraint& c : constraints) {
-    text << c.name << ' ' << c.kind << ' ' << c.limit << ' ' << c.g.offset;
+    text << codegen::hex_escaped(c.name, "\\ ") << ' ' << c.kind << ' ' << c.limit << ' '
+         << c.g.offset;
     for (const auto& [k, w] : c.g.terms) text << ' ' << k << ':' << w;
     text << '\n';
   }
+  for (const char* key : {"cyclic", "rest", "rest_acceleration"})
+    text << key << ' '
+         << (problem.is_object() && problem.contains(key) ? problem[key].dump() : "none") << '\n';
   return codegen::hash_text(text.str());
 }
 
@@ -319,8 +324,18 @@ DocumentConstraints document_constraints(const TrajectoryDocument& doc, const Mo
     }
     tighter(name, "velocity", u.velocity, l.velocity, u.velocity > 0.0 && l.velocity > u.velocity);
     tighter(name, "effort", u.effort, l.effort, u.effort > 0.0 && l.effort > u.effort);
+    // A limit the URDF does not give can only come from a problem file the user trusts.
+    const auto untrusted = [&](const char* field, double urdf, double file) {
+      if (urdf == 0.0 && file > 0.0)
+        out.loosened.push_back("problem.limits: the " + std::string(field) + " limit of " + name +
+                               " (" + number(file) +
+                               ") comes from the trajectory file: the URDF gives none");
+    };
+    untrusted("velocity", u.velocity, l.velocity);
+    untrusted("effort", u.effort, l.effort);
   }
   out.options = stated_options;
+  out.problem = problem;
   if (balance && stated_options.min_normal_force < floor) {
     out.loosened.push_back(
         "problem.contact.normal_min: " + number(stated_options.min_normal_force) +
@@ -359,6 +374,7 @@ DocumentConstraints problem_document_constraints(const Problem& problem,
   DocumentConstraints out;
   const Model model = apply_limit_overrides(mk.model, problem.limits, problem.source);
   out.options = problem_constraint_options(problem, model);
+  out.problem = problem_json(problem, mk.model);
   out.stated = build_constraints(model, *mk.kernels, out.options);
   out.checked = out.stated;
   check_constraint_set(out.checked, model, *mk.kernels, out.options,

@@ -49,8 +49,11 @@ void check_constraint_set(const std::vector<Constraint>& constraints, const Mode
                           const std::string& source, const std::string& degree_key);
 
 /// SHA-256 of the canonical text of CONSTRAINTS (each row's name, kind, terms, offset and limit,
-/// exact hex): what a certificate was made for.
-std::string constraint_set_hash(const std::vector<Constraint>& constraints);
+/// exact hex) and of the end conditions PROBLEM (a trajectory file's "problem" block) states
+/// (cyclic, rest, rest_acceleration): what a certificate was made for. It detects an edited or
+/// mismatched file, not a forged one: anyone can compute it.
+std::string constraint_set_hash(const std::vector<Constraint>& constraints,
+                                const nlohmann::ordered_json& problem);
 
 /// LIMIT tightened by the planning margin: limit - margin * max(1, |limit|).
 double tightened_limit(double limit, double margin);
@@ -90,7 +93,8 @@ struct DocumentConstraints {
   std::vector<Constraint> checked;
   /// One line for each override that would loosen a limit (verify fails on any).
   std::vector<std::string> loosened;
-  ConstraintOptions options;  // of the checked rows
+  ConstraintOptions options;     // of the checked rows
+  nlohmann::ordered_json problem;  // the "problem" block they come from (for the hash)
 };
 
 /// The constraints a trajectory document states and those checked for it (see above); runs

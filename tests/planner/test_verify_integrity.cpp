@@ -143,6 +143,47 @@ TEST_F(VerifyIntegrity, ATamperedCertificateIsRefused) {
   EXPECT_NE(s.err.find("has limit 1000000000"), std::string::npos) << s.err;
 }
 
+TEST_F(VerifyIntegrity, AClaimWithoutItsHashesOrWithMalformedOnesIsRefused) {
+  Json doc = plan;
+  doc["certificate"].erase("model_hash");
+  doc["certificate"].erase("constraints_hash");
+  const CommandRun r = verify(doc, "no_hashes.json");
+  EXPECT_EQ(r.exit, 1) << r.err;
+  EXPECT_NE(r.err.find("no model_hash and constraints_hash"), std::string::npos) << r.err;
+
+  Json typed = plan;
+  typed["certificate"]["model_hash"] = 5;
+  const CommandRun t = verify(typed, "hash_number.json");
+  EXPECT_EQ(t.exit, 1) << t.err;
+  EXPECT_NE(t.err.find("certificate.model_hash is not a SHA-256 (5)"), std::string::npos) << t.err;
+}
+
+TEST_F(VerifyIntegrity, AChangedEndConditionIsAnEditedConstraintSet) {
+  Json doc = plan;
+  ASSERT_EQ(doc["problem"]["cyclic"], "mirror");
+  doc["problem"]["cyclic"] = "none";
+  const CommandRun r = verify(doc, "cyclic_none.json");
+  EXPECT_EQ(r.exit, 1) << r.err;
+  EXPECT_NE(r.err.find("constraint set differs"), std::string::npos) << r.err;
+}
+
+TEST_F(VerifyIntegrity, ALimitTheUrdfLacksCannotComeFromTheTrajectoryFile) {
+  std::string urdf = slurp(kSource + "/models/hoap3/hoap3.urdf");
+  const size_t at = urdf.find("<joint name=\"r_knee\"");
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(urdf.find("effort=\"4.5\"", at), 12, "effort=\"0\"  ");
+  std::ofstream(dir / "knee_no_effort.urdf") << urdf;
+  Json doc = plan;
+  doc["model"]["urdf"] = (dir / "knee_no_effort.urdf").string();
+  doc["certificate"].erase("model_hash");
+  doc["problem"]["limits"] = {{"r_knee", {{"effort", 1e9}}}};
+  const CommandRun r = verify(doc, "knee_effort_from_file.json");
+  EXPECT_EQ(r.exit, 1) << r.err;
+  EXPECT_NE(r.err.find("effort limit of r_knee (1000000000) comes from the trajectory file"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(VerifyIntegrity, AChangedModelUnderAnUnchangedFileIsRefused) {
   // The same joints and names, a heavier chest: the certificate is for the other robot.
   std::string urdf = slurp(kSource + "/models/hoap3/hoap3.urdf");
@@ -158,6 +199,12 @@ TEST_F(VerifyIntegrity, AChangedModelUnderAnUnchangedFileIsRefused) {
   EXPECT_EQ(r.exit, 1) << r.err;
   EXPECT_NE(r.err.find("the model changed since the certificate was made"), std::string::npos)
       << r.err;
+
+  // The untouched file, checked against the robot the user means rather than the one it names.
+  const CommandRun u = verify(plan, "against_other_urdf.json", "--urdf " + changed.string());
+  EXPECT_EQ(u.exit, 1) << u.err;
+  EXPECT_NE(u.err.find("verify: against " + changed.string()), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find("the model changed"), std::string::npos) << u.err;
 }
 
 TEST_F(VerifyIntegrity, ADegreeOneSplineIsRefusedWhereAccelerationsMatter) {
