@@ -20,7 +20,7 @@ nlohmann::json chain_json(const Model& model);
 /// dump throws on invalid UTF-8, and urdfdom accepts it in names).
 std::string json_text(const nlohmann::json& j);
 
-/// Every output of the dynamics at one state, in the layout of design notes section 8,
+/// Every output of the dynamics at one state, in the layout of docs/DESIGN.md section 8,
 /// evaluated by interpreting PROGRAM (the instruction list the kernels are emitted from).
 nlohmann::json evaluation_json(const Model& model, const codegen::Program& program,
                                const std::vector<double>& q, const std::vector<double>& qd,

@@ -11,7 +11,7 @@
 
 namespace safemotion {
 
-/// The URDF and chain flags of `safegen generate|eval|info` (design notes section 8).
+/// The URDF and chain flags of `safegen generate|eval|info` (docs/DESIGN.md, section 8).
 struct ChainArgs {
   std::string urdf, root, tip, plane;
   std::vector<std::string> locks;

@@ -1,6 +1,6 @@
 // Enclosing the planner's signals over one piece [a, b] of normalised time: the inputs q, q-dot,
 // q-ddot (exact ranges) and every kernel output, by the natural inclusion and, on request, a
-// Taylor form in time intersected with it (design notes, section 4).
+// Taylor form in time intersected with it (docs/DESIGN.md, section 4).
 //
 // Signals are numbered: [0, n) q, [n, 2n) q-dot, [2n, 3n) q-ddot, then the kernel outputs in
 // the manifest order. A constraint function is an affine combination of signals; combining the

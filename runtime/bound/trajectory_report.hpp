@@ -1,6 +1,6 @@
 // What `safeplan eval` and `safeplan bound` print: every signal of a trajectory (q, q-dot,
 // q-ddot, torques, base wrench, ZMP, tip position) and every constraint, at an instant or as
-// guaranteed enclosures over an interval (design notes, section 8).
+// guaranteed enclosures over an interval (docs/DESIGN.md, section 8).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 // `safeplan plan`: one solve of a problem file, the trajectory written with its certificate, and
-// a human summary on stdout (design notes, section 8).
+// a human summary on stdout (docs/DESIGN.md, section 8).
 #include <iostream>
 #include <memory>
 

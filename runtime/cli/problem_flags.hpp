@@ -1,4 +1,4 @@
-// The flags that override a problem file's fields (design notes, section 8): shared by every
+// The flags that override a problem file's fields (docs/DESIGN.md, section 8): shared by every
 // command that solves problems, so `plan` and `multistart` accept the same ones.
 #pragma once
 

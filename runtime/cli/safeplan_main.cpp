@@ -1,4 +1,4 @@
-// safeplan: the planner's command line (design notes, section 8). Each subcommand lives in
+// safeplan: the planner's command line (docs/DESIGN.md, section 8). Each subcommand lives in
 // runtime/cli/.
 #include <vector>
 

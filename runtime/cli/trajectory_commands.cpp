@@ -1,4 +1,4 @@
-// The commands that read a trajectory file: `safeplan eval`, `bound` and `verify` (design notes,
+// The commands that read a trajectory file: `safeplan eval`, `bound` and `verify` (docs/DESIGN.md,
 // section 8). All three check the constraints the file states, none looser than the URDF's
 // (planner::document_constraints); verify can take them from a trusted problem file instead.
 #include <filesystem>

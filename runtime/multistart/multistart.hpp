@@ -1,4 +1,4 @@
-// `safeplan multistart` (design notes section 8, docs/MULTISTART.md): N solves of one problem
+// `safeplan multistart` (docs/DESIGN.md section 8, docs/MULTISTART.md): N solves of one problem
 // from seeded random initial guesses, on J worker processes (worker_pool.hpp), each finished
 // run appended to the results CSV at once (results_file.hpp), then the repeatability summary
 // (summary.hpp) printed and written beside the CSV.

@@ -1,5 +1,5 @@
 // The planner's equality constraints: components of the swing-foot (tip) pose at s = 0 and
-// s = 1 (design notes, section 3), as functions of the kernel outputs with their gradients, and
+// s = 1 (docs/DESIGN.md, section 3), as functions of the kernel outputs with their gradients, and
 // the choice of which of them to hand the solver.
 //
 // Angles: roll, pitch, yaw of the tip rotation R = Rz(yaw) Ry(pitch) Rx(roll), row-major R_ij:

@@ -1,4 +1,4 @@
-// Certifying and verifying a trajectory (design notes, sections 3 and 8).
+// Certifying and verifying a trajectory (docs/DESIGN.md, sections 3 and 8).
 //
 //  - certify: the guaranteed upper bound of every constraint over each of the K intervals of a
 //    discretisation, with its form and splitting (the same computation the safe NLP does), against

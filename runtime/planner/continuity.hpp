@@ -1,5 +1,5 @@
 // The end conditions a trajectory file's "problem" block states, re-checked from its control
-// points by `safeplan verify` (design notes, section 9): a file that says periodic or rest must
+// points by `safeplan verify` (docs/DESIGN.md, section 9): a file that says periodic or rest must
 // be it.
 //
 // With n control points P[i][0..n-1], degree p, N = n - p uniform knot spans, duration T and M

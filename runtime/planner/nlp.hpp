@@ -1,4 +1,4 @@
-// The planner's nonlinear program, independent of any solver (design notes, section 3; the
+// The planner's nonlinear program, independent of any solver (docs/DESIGN.md section 3; the
 // paper, sections III and IV):
 //
 //   variables   X = (T, free control points), CyclicMap order; T within the duration bounds,

@@ -1,5 +1,5 @@
 // `safeplan plan`: one solve of a Problem, from a random initial guess, to a trajectory document
-// with every block (design notes, section 8): problem, method, solver (status, iterations,
+// with every block (docs/DESIGN.md, section 8): problem, method, solver (status, iterations,
 // evaluation counts, cost, time, which boundary equalities were given), certificate, and the
 // dense check.
 //

@@ -1,4 +1,4 @@
-// A planning problem (design notes, section 3): what `safeplan plan` solves. Read from a YAML
+// A planning problem (docs/DESIGN.md, section 3): what `safeplan plan` solves. Read from a YAML
 // problem file (runtime/problem/problem_file.hpp); command-line flags override its fields.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The problem file (design notes, section 3): YAML describing what `safeplan plan` solves.
+// The problem file (docs/DESIGN.md, section 3): YAML describing what `safeplan plan` solves.
 //
 //   model:          { urdf: PATH (relative to this file), root: LINK, tip: LINK,
 //                     plane: sagittal | none, locks: { JOINT: RAD, ... } }      (required)

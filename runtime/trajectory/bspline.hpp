@@ -1,4 +1,4 @@
-// Clamped uniform B-spline basis on normalised time s in [0, 1] (design notes, section 3).
+// Clamped uniform B-spline basis on normalised time s in [0, 1] (docs/DESIGN.md, section 3).
 //
 // Degree p >= 1, n >= p + 1 control points, N = n - p knot spans. The full knot vector is
 //   t_0 = ... = t_p = 0,  t_{p+j} = j / N  (j = 0..N),  t_n = ... = t_{n+p} = 1,

@@ -1,5 +1,5 @@
 // Exact ranges and Taylor series of the B-spline inputs q, q-dot, q-ddot over a sub-interval [s]
-// of normalised time (design notes, sections 4 and 5).
+// of normalised time (docs/DESIGN.md, sections 4 and 5).
 //
 // Why the results enclose the exact real values
 // ---------------------------------------------

@@ -1,4 +1,4 @@
-// Joint trajectories on a clamped uniform B-spline with duration T (design notes, section 3):
+// Joint trajectories on a clamped uniform B-spline with duration T (docs/DESIGN.md, section 3):
 //   q_i(s) = sum_j P[i][j] B_j(s),  q-dot_i = q_i'(s) / T,  q-ddot_i = q_i''(s) / T^2,  s = t / T,
 // in double, with exact derivatives with respect to the control points and T; and the cyclic
 // and rest conditions as a map from the planner's free parameters X to the control points.

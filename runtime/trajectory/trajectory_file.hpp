@@ -1,4 +1,4 @@
-// The trajectory file (design notes, section 8): JSON with "format": "safemotion-trajectory/1",
+// The trajectory file (docs/DESIGN.md, section 8): JSON with "format": "safemotion-trajectory/1",
 //
 //   { "format": "safemotion-trajectory/1",
 //     "model": { "urdf": PATH (relative to this file), "root": LINK, "tip": LINK, "plane":

@@ -1,4 +1,4 @@
-// Determinism of safegen's output (design notes section 7): the same model generates the same
+// Determinism of safegen's output (docs/DESIGN.md, section 7): the same model generates the same
 // bytes every time, a URDF whose <link> and <joint> elements come in another order generates the
 // same bytes and hashes the same, and different models hash differently.
 #include <gtest/gtest.h>

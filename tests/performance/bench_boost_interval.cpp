@@ -12,7 +12,7 @@
 //                         save_state<rounded_transc_std<double>> (over rounded_arith_std<double>):
 //                         every operation switches the rounding mode (fesetround). Its sin/cos
 //                         trust libm to round in the current mode, which glibc does not promise,
-//                         and the design notes (section 5) do not trust mode switching under gcc,
+//                         and docs/DESIGN.md (section 5) does not trust mode switching under gcc,
 //                         so this row is for speed only; its boxes are checked for containment all
 //                         the same
 //
