@@ -105,7 +105,8 @@ TEST_F(VerifyIntegrity, RelaxedLimitsAreRefusedUnlessTheProblemFileIsGiven) {
             std::string::npos)
       << r.err;
   // What is checked is the URDF's limit, not the file's.
-  for (const Json& c : Json::parse(r.out)["constraints"])
+  const Json report = Json::parse(r.out);
+  for (const Json& c : report["constraints"])
     if (c["name"] == "qd_max[l_knee]") {
       EXPECT_EQ(c["limit"], 5.0);
     }
@@ -230,6 +231,27 @@ TEST_F(VerifyIntegrity, ADegreeOneSplineIsRefusedWhereAccelerationsMatter) {
   EXPECT_EQ(p.exit, 2) << p.err;
   EXPECT_NE(p.err.find("trajectory.degree"), std::string::npos) << p.err;
   EXPECT_FALSE(fs::exists(dir / "degree1_plan.json"));
+}
+
+TEST_F(VerifyIntegrity, TheRatioFormCarriesTheNormalForceRowToo) {
+  // The step's stance foot carries about half of the 86 N weight: with the ZMP as the ratio
+  // -n_y / f_z and a minimum of the whole weight, the contact row must be there and fail.
+  std::string problem = slurp(kSource + "/models/hoap3/step5cm.yaml");
+  problem = std::regex_replace(problem, std::regex("urdf: hoap3.urdf"),
+                               "urdf: " + kSource + "/models/hoap3/hoap3.urdf");
+  problem = std::regex_replace(problem, std::regex("\nzmp:\n  x: \\[-0.04, 0.068\\]\n"),
+                               "\nzmp:\n  x: [-0.04, 0.068]\n  form: ratio\n"
+                               "contact: {normal_min: 100%}\n");
+  ASSERT_NE(problem.find("form: ratio"), std::string::npos);
+  std::ofstream(dir / "ratio_full_weight.yaml") << problem;
+  const CommandRun r =
+      verify(plan, "ratio_form.json", "--problem " + (dir / "ratio_full_weight.yaml").string());
+  EXPECT_EQ(r.exit, 1) << r.err;
+  bool violated = false;
+  const Json report = Json::parse(r.out);
+  for (const Json& c : report["constraints"])
+    if (c["name"] == "normal_force_min") violated = c["status"] == "violated";
+  EXPECT_TRUE(violated) << r.out;
 }
 
 TEST_F(VerifyIntegrity, AZmpYBoundOnAPlanarChainIsAnErrorNotDropped) {
