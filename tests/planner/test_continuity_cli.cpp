@@ -18,6 +18,8 @@
 #include <sstream>
 #include <string>
 
+#include "safeplan_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -26,17 +28,8 @@ using Json = nlohmann::ordered_json;
 const std::string kSource = SAFEMOTION_SOURCE_DIR;
 const std::string kSafeplan = SAFEPLAN_EXECUTABLE;
 
-struct CommandRun {
-  int exit = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using safemotion::testing::CommandRun;
+using safemotion::testing::slurp;
 
 // models/hoap3/step5cm.yaml with N control points, cyclic CYCLIC, T in [1, 3] s and, when REST,
 // boundary.rest.
@@ -59,15 +52,7 @@ class ContinuityCli : public ::testing::Test {
   static Json periodic, rest;  // certified plans
 
   static CommandRun safeplan(const std::string& args) {
-    const fs::path out = dir / "stdout", err = dir / "stderr";
-    const std::string cmd =
-        kSafeplan + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    CommandRun r;
-    r.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    return safemotion::testing::run_safeplan(kSafeplan, args, dir);
   }
 
   static std::string write(const std::string& name, const std::string& text) {
