@@ -81,6 +81,15 @@ static_assert(FLT_EVAL_METHOD == 0,
               "interval bounds need double arithmetic without excess precision");
 static_assert(std::numeric_limits<double>::is_iec559, "interval bounds need IEEE-754 doubles");
 
+// clang reveals -freciprocal-math, -fassociative-math, -fno-signed-zeros, -fapprox-func and
+// -fno-honor-nans to no macro, so they cannot be refused like the options above: this header's
+// code is compiled with precise IEEE semantics under them instead (float_control, closed at the
+// end of the file; tests/enclosure/check_fp_flags.cmake runs a containment probe under each).
+#if defined(__clang__)
+#pragma float_control(precise, on, push)
+#pragma clang fp contract(off)
+#endif
+
 namespace safemotion {
 
 /// Bit-level stepping through the doubles. The order is IEEE-754 totalOrder restricted to
@@ -631,3 +640,7 @@ inline SinCos sincos(Interval x) {
 }
 
 }  // namespace safemotion
+
+#if defined(__clang__)
+#pragma float_control(pop)
+#endif

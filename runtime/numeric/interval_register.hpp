@@ -11,6 +11,12 @@
 
 #include "runtime/numeric/interval.hpp"
 
+// Precise IEEE semantics under clang's unrevealed fast-math parts, as in interval.hpp.
+#if defined(__clang__)
+#pragma float_control(precise, on, push)
+#pragma clang fp contract(off)
+#endif
+
 namespace safemotion {
 
 #if SAFEMOTION_INTERVAL_SSE2
@@ -118,3 +124,7 @@ using SinCosReg = SinCos;
 #endif
 
 }  // namespace safemotion
+
+#if defined(__clang__)
+#pragma float_control(pop)
+#endif

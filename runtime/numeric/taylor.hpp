@@ -14,6 +14,12 @@
 
 #include "runtime/numeric/interval.hpp"
 
+// Precise IEEE semantics under clang's unrevealed fast-math parts, as in interval.hpp.
+#if defined(__clang__)
+#pragma float_control(precise, on, push)
+#pragma clang fp contract(off)
+#endif
+
 namespace safemotion::taylor {
 
 template <int K>
@@ -201,3 +207,7 @@ Interval evaluate_centred(const Series<K>& c, int n, double r) {
 }
 
 }  // namespace safemotion::taylor
+
+#if defined(__clang__)
+#pragma float_control(pop)
+#endif
