@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "frontend/errors.hpp"
-#include "runtime/experiments/table1.hpp"
 #include "runtime/experiments/experiment_files.hpp"
+#include "runtime/experiments/table1.hpp"
 
 namespace safemotion::experiments {
 namespace {

@@ -93,7 +93,7 @@ struct DocumentConstraints {
   std::vector<Constraint> checked;
   /// One line for each override that would loosen a limit (verify fails on any).
   std::vector<std::string> loosened;
-  ConstraintOptions options;     // of the checked rows
+  ConstraintOptions options;       // of the checked rows
   nlohmann::ordered_json problem;  // the "problem" block they come from (for the hash)
 };
 
