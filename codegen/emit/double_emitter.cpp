@@ -43,7 +43,7 @@ std::string output_statements(const KernelSource& k) {
 
 std::string emit_double_kernel(const KernelSource& k) {
   std::string s = banner(k, "every output at one state, in double");
-  s += "#include <cmath>\n#include <string>\n\n#include \"" + k.name + ".h\"\n\n";
+  s += "#include <cmath>\n\n#include \"" + k.name + ".h\"\n\n";
   s += "namespace {\ninline double square(double x) { return x * x; }\n}  // namespace\n\n";
   s += "extern \"C\" const char* " + k.name + "_model_hash(void) { return \"" + k.input_hash +
        "\"; }\n\n";
@@ -53,12 +53,18 @@ std::string emit_double_kernel(const KernelSource& k) {
   s += "  static const char* const pieces[] = {\n";
   s += string_literal_lines(k.model_text, "      ");
   s += "  };\n";
-  s += "  static const std::string text = [] {\n";
-  s += "    std::string s;\n";
-  s += "    for (const char* piece : pieces) s += piece;\n";
-  s += "    return s;\n";
+  // Joined into static storage, not a std::string: code compiled just in time never runs its
+  // static destructors, and a heap block only JIT memory points to is a leak to LeakSanitizer.
+  s += "  static char text[" + std::to_string(k.model_text.size() + 1) + "];\n";
+  s += "  static const bool joined = [] {\n";
+  s += "    char* at = text;\n";
+  s += "    for (const char* piece : pieces)\n";
+  s += "      while (*piece != 0) *at++ = *piece++;\n";
+  s += "    *at = 0;\n";
+  s += "    return true;\n";
   s += "  }();\n";
-  s += "  return text.c_str();\n";
+  s += "  (void)joined;\n";
+  s += "  return text;\n";
   s += "}\n\n";
   s += "extern \"C\" void " + k.name + "_values(const double* in, double* out) {\n";
   s += "  using std::cos;\n  using std::sin;\n";

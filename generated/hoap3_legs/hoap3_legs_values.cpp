@@ -3,7 +3,6 @@
 //   safegen generate hoap3.urdf --root l_sole --tip r_sole --name hoap3_legs -o DIR
 // Input hash (normalised chain model): 159a5a68a99bb20287149ad29d0cae038839f2a66581dbc933d7ae375e4f73f7
 #include <cmath>
-#include <string>
 
 #include "hoap3_legs.h"
 
@@ -100,12 +99,16 @@ extern "C" const char* hoap3_legs_model_text(void) {
       "tip 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0 0x0p+0 0x0p+0 0x1p+0 0x0p+0",
       " 0x0p+0 -0x1.47ae147ae147bp-5\n",
   };
-  static const std::string text = [] {
-    std::string s;
-    for (const char* piece : pieces) s += piece;
-    return s;
+  static char text[5239];
+  static const bool joined = [] {
+    char* at = text;
+    for (const char* piece : pieces)
+      while (*piece != 0) *at++ = *piece++;
+    *at = 0;
+    return true;
   }();
-  return text.c_str();
+  (void)joined;
+  return text;
 }
 
 extern "C" void hoap3_legs_values(const double* in, double* out) {

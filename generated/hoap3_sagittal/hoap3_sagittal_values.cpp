@@ -3,7 +3,6 @@
 //   safegen generate hoap3.urdf --root l_sole --tip r_sole --plane sagittal --name hoap3_sagittal -o DIR
 // Input hash (normalised chain model): 0c7ba9d3edc5763f279bf9f169bcfb2695b5087df5b0b39bd30098793c995416
 #include <cmath>
-#include <string>
 
 #include "hoap3_sagittal.h"
 
@@ -72,12 +71,16 @@ extern "C" const char* hoap3_sagittal_model_text(void) {
       "locked \"r_hip_roll\" 0x0p+0\n",
       "locked \"r_ankle_roll\" 0x0p+0\n",
   };
-  static const std::string text = [] {
-    std::string s;
-    for (const char* piece : pieces) s += piece;
-    return s;
+  static char text[3106];
+  static const bool joined = [] {
+    char* at = text;
+    for (const char* piece : pieces)
+      while (*piece != 0) *at++ = *piece++;
+    *at = 0;
+    return true;
   }();
-  return text.c_str();
+  (void)joined;
+  return text;
 }
 
 extern "C" void hoap3_sagittal_values(const double* in, double* out) {
