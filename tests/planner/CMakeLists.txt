@@ -14,16 +14,21 @@ target_compile_definitions(test_planner PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT
 gtest_discover_tests(test_planner TEST_PREFIX "planner." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS planner)
 
+# A test of safeplan through its command line (safeplan_runner.hpp): one process for all of its
+# cases, so they can share the plans they make once.
+function(safeplan_cli_test name)
+  add_executable(test_${name} test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             SAFEPLAN_EXECUTABLE="$<TARGET_FILE:safeplan>")
+  add_dependencies(test_${name} safeplan)
+  add_test(NAME planner.${name} COMMAND test_${name})
+  set_tests_properties(planner.${name} PROPERTIES LABELS planner TIMEOUT 300)
+endfunction()
+
 # safeplan on files that would certify what the robot cannot do: relaxed limits, dropped rows,
-# tampered certificates, a changed model, degree 1, zero URDF limits.
-add_executable(test_verify_integrity test_verify_integrity.cpp)
-target_link_libraries(test_verify_integrity PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_verify_integrity PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SAFEPLAN_EXECUTABLE="$<TARGET_FILE:safeplan>")
-add_dependencies(test_verify_integrity safeplan)
-# One process for all its cases: they share one plan of the 5 cm step.
-add_test(NAME planner.verify_integrity COMMAND test_verify_integrity)
-set_tests_properties(planner.verify_integrity PROPERTIES LABELS planner TIMEOUT 300)
+# tampered certificates, a changed model, degree 1, zero URDF limits (one plan of the 5 cm step).
+safeplan_cli_test(verify_integrity)
 
 # The planner's figures (median solve time, iterations, evaluations over seeds); not a test.
 add_executable(planner_figures planner_figures.cpp)
@@ -46,11 +51,4 @@ set_tests_properties(planner.plan_models PROPERTIES LABELS planner TIMEOUT 300)
 
 # The 5 cm step with cyclic periodic and with boundary.rest, planned, certified and verified
 # through the command line; verify refusing a file whose stated end conditions do not hold.
-add_executable(test_continuity_cli test_continuity_cli.cpp)
-target_link_libraries(test_continuity_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_continuity_cli PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SAFEPLAN_EXECUTABLE="$<TARGET_FILE:safeplan>")
-add_dependencies(test_continuity_cli safeplan)
-# One process for all its cases: they share the two plans.
-add_test(NAME planner.continuity_cli COMMAND test_continuity_cli)
-set_tests_properties(planner.continuity_cli PROPERTIES LABELS planner TIMEOUT 300)
+safeplan_cli_test(continuity_cli)

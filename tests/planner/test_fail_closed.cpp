@@ -19,6 +19,7 @@
 #include "runtime/numeric/fp_environment.hpp"
 #include "runtime/planner/certify.hpp"
 #include "runtime/trajectory/trajectory_file.hpp"
+#include "tests/runtime/numeric/fp_state_guard.hpp"
 
 #if defined(__x86_64__)
 #include <xmmintrin.h>
@@ -241,19 +242,7 @@ TEST(FailClosed, EmptyTaylorFormIsNotRescuedByNatural) {
 
 // ---- the floating-point environment ------------------------------------------------------------
 
-/// Restores the rounding mode (and MXCSR) however the test ends.
-struct FpStateGuard {
-  int rounding = std::fegetround();
-#if defined(__x86_64__)
-  unsigned csr = _mm_getcsr();
-#endif
-  ~FpStateGuard() {
-#if defined(__x86_64__)
-    _mm_setcsr(csr);
-#endif
-    std::fesetround(rounding);
-  }
-};
+using safemotion::testing::FpStateGuard;
 
 TEST(FailClosed, CertifyRefusesDirectedRounding) {
   const KernelSet k = synthetic_kernels(true);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "runtime/numeric/fp_environment.hpp"
+#include "tests/runtime/numeric/fp_state_guard.hpp"
 
 #if defined(__x86_64__)
 #include <xmmintrin.h>
@@ -15,18 +16,7 @@
 namespace safemotion {
 namespace {
 
-struct FpStateGuard {
-  int rounding = std::fegetround();
-#if defined(__x86_64__)
-  unsigned csr = _mm_getcsr();
-#endif
-  ~FpStateGuard() {
-#if defined(__x86_64__)
-    _mm_setcsr(csr);
-#endif
-    std::fesetround(rounding);
-  }
-};
+using safemotion::testing::FpStateGuard;
 
 /// require_sound_fp_environment("test") throws an FpEnvironmentError (a UserError) whose
 /// message names the caller and contains PROBLEM.
