@@ -133,11 +133,21 @@ std::vector<Constraint> build_constraints(const Model& model, const KernelSet& k
   // to root frame).
   const int pz = signal_output(n, l.tip_position + 2);
   const int r20 = signal_output(n, l.tip_rotation + 6), r21 = signal_output(n, l.tip_rotation + 7);
-  for (size_t c = 0; c < o.swing_sole.size(); ++c) {
-    const auto [cx, cy] = o.swing_sole[c];
-    add("swing_clearance[" + std::to_string(c) + "]", "clearance",
-        {{{pz, -1.0}, {r20, -cx}, {r21, -cy}}, 0.0}, -o.swing_clearance);
-  }
+  // Heights enter as -h <= -minimum or h <= maximum (SIGN), for every s or at one instant.
+  const auto corners = [&](const std::string& prefix, double sign, double limit,
+                           std::optional<double> at) {
+    for (size_t c = 0; c < o.swing_sole.size(); ++c) {
+      const auto [cx, cy] = o.swing_sole[c];
+      add(prefix + "[" + std::to_string(c) + "]", "clearance",
+          {{{pz, sign}, {r20, sign * cx}, {r21, sign * cy}}, 0.0}, limit);
+      out.back().at = at;
+    }
+  };
+  corners("swing_clearance", -1.0, -o.swing_clearance, std::nullopt);
+  const double flat = o.swing_clearance + kFlatBand;
+  if (o.swing_flat_start) corners("swing_flat_start", 1.0, flat, 0.0);
+  if (o.swing_flat_end) corners("swing_flat_end", 1.0, flat, 1.0);
+  if (o.swing_lift) corners("swing_lift", -1.0, -*o.swing_lift, o.swing_lift_at);
   return out;
 }
 
@@ -175,6 +185,20 @@ bool depends_on_acceleration(const Affine& g, int joints, const OutputLayout& la
     if (!tip_pose) return true;
   }
   return false;
+}
+
+std::vector<size_t> whole_motion_rows(const std::vector<Constraint>& constraints) {
+  std::vector<size_t> out;
+  for (size_t c = 0; c < constraints.size(); ++c)
+    if (!constraints[c].at) out.push_back(c);
+  return out;
+}
+
+std::vector<size_t> instant_rows(const std::vector<Constraint>& constraints) {
+  std::vector<size_t> out;
+  for (size_t c = 0; c < constraints.size(); ++c)
+    if (constraints[c].at) out.push_back(c);
+  return out;
 }
 
 double evaluate_affine(const Affine& g, const std::vector<double>& signals) {

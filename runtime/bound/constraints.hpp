@@ -21,7 +21,16 @@ struct Constraint {
   std::string kind;  // position, velocity, torque, zmp, contact, clearance
   Affine g;
   double limit = 0.0;  // g(s) <= limit
+  /// Set: an instant constraint, g(at) <= limit at that one s (a swing sole's lift, its corners
+  /// on the ground at an end); unset: g(s) <= limit for every s in [0, 1].
+  std::optional<double> at;
 };
+
+/// How far above the ground (metres) a swing sole that starts or ends flat on it may be at that
+/// end: the corners' heights at s = 0 (or 1) lie in [clearance, clearance + kFlatBand]. An exact
+/// height cannot be certified (a solver meets equalities only to its tolerance, and a corner at
+/// exactly the clearance leaves no margin); 10 micrometres is far below any sole's compliance.
+inline constexpr double kFlatBand = 1e-5;
 
 /// A polygon's corners (x, y) in a frame's z = 0 plane, metres.
 using Polygon = std::vector<std::pair<double, double>>;
@@ -41,6 +50,13 @@ struct ConstraintOptions {
   /// The swing sole (tip frame): every corner's height in the root frame >= swing_clearance.
   Polygon swing_sole;
   double swing_clearance = 0.0;
+  /// With a swing sole: every corner at least swing_lift above the ground at s = swing_lift_at
+  /// (instant rows), which proves the lowest corner lifts by that much in any window around it.
+  std::optional<double> swing_lift;
+  double swing_lift_at = 0.5;
+  /// With a swing sole: the corners within kFlatBand of swing_clearance at s = 0 / s = 1 (instant
+  /// rows; the clearance rows give the lower side): the sole flat on the ground at that end.
+  bool swing_flat_start = false, swing_flat_end = false;
 };
 
 /// True for at least three finite corners that make a convex polygon with an area (in either
@@ -52,7 +68,8 @@ bool has_contact_rows(const ConstraintOptions& o);
 
 /// Every constraint of the model's limits and the options, in a fixed order (per joint in chain
 /// order: position, then velocity, then torque; then ZMP (bounds, then sole edges), contact
-/// (normal force, friction), clearance (tip, then swing-sole corners). A joint whose
+/// (normal force, friction), clearance (tip, then swing-sole corners); then the instant rows
+/// (swing sole flat at the start, at the end, lifted at swing_lift_at). A joint whose
 /// velocity or effort limit is 0 (not given) gets no such constraint: callers refuse such models
 /// (planner::check_constraint_set). Throws InternalError for contact rows with f_min <= 0, a sole
 /// that is not a convex polygon, or friction <= 0 (the problem readers refuse them first).
@@ -68,6 +85,10 @@ inline int signal_q(int joint) { return joint; }
 inline int signal_qd(int n, int joint) { return n + joint; }
 inline int signal_qdd(int n, int joint) { return 2 * n + joint; }
 inline int signal_output(int n, int output) { return 3 * n + output; }
+
+/// The constraints that hold over all of [0, 1] (in order), and the instant ones.
+std::vector<size_t> whole_motion_rows(const std::vector<Constraint>& constraints);
+std::vector<size_t> instant_rows(const std::vector<Constraint>& constraints);
 
 /// The value of G at a point, from the signal values there.
 double evaluate_affine(const Affine& g, const std::vector<double>& signals);

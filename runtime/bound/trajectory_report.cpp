@@ -20,17 +20,6 @@ std::pair<double, double> read_range(const Json& v, const std::string& source,
   return {v[0].get<double>(), v[1].get<double>()};
 }
 
-/// Signal values in the layout of piece_enclosure.hpp, at one s.
-std::vector<double> point_signals(const KernelSet& k, const Trajectory& t, double s) {
-  const TrajectorySample x = t.sample(s);
-  std::vector<double> v = x.q;
-  v.insert(v.end(), x.qd.begin(), x.qd.end());
-  v.insert(v.end(), x.qdd.begin(), x.qdd.end());
-  v.resize(k.inputs() + k.outputs());
-  k.values(v.data(), v.data() + k.inputs());
-  return v;
-}
-
 /// The report's layout of the signals, with VALUE(signal) giving each entry.
 template <class Value>
 Json signal_report(const ModelWithKernels& mk, const Value& value) {
@@ -58,6 +47,19 @@ Json signal_report(const ModelWithKernels& mk, const Value& value) {
 Json interval_json(Interval x) { return Json::array({x.lo, x.hi}); }
 
 }  // namespace
+
+void point_signals(const KernelSet& k, const Trajectory& t, double s, TrajectorySample& x,
+                   std::vector<double>& v) {
+  t.sample(s, x);
+  v.resize(static_cast<size_t>(k.inputs() + k.outputs()));
+  const size_t n = x.q.size();
+  for (size_t i = 0; i < n; ++i) {
+    v[i] = x.q[i];
+    v[n + i] = x.qd[i];
+    v[2 * n + i] = x.qdd[i];
+  }
+  k.values(v.data(), v.data() + k.inputs());
+}
 
 Polygon read_polygon(const Json& v, const std::string& source, const std::string& key) {
   Polygon out;
@@ -110,6 +112,27 @@ ConstraintOptions constraint_options(const Json& doc, const std::string& source)
           describe(source, "problem.swing", "{\"sole\": [...], \"clearance\": METRES}", w.dump()));
     o.swing_sole = read_polygon(w["sole"], source, "problem.swing.sole");
     o.swing_clearance = w["clearance"].get<double>();
+    if (w.contains("lift")) {
+      const bool ok = w["lift"].is_number() && w.contains("lift_at") && w["lift_at"].is_number() &&
+                      w["lift_at"].get<double>() >= 0.0 && w["lift_at"].get<double>() <= 1.0;
+      if (!ok)
+        throw UserError(describe(source, "problem.swing",
+                                 "lift (metres) with lift_at (normalised time in [0, 1])",
+                                 w.dump()));
+      o.swing_lift = w["lift"].get<double>();
+      o.swing_lift_at = w["lift_at"].get<double>();
+    }
+    if (w.contains("flat")) {
+      const Json& f = w["flat"];
+      const auto flag = [&](const char* key) {
+        if (!f.is_object() || !f.contains(key) || !f[key].is_boolean())
+          throw UserError(describe(source, std::string("problem.swing.flat.") + key,
+                                   "true or false", f.dump()));
+        return f[key].get<bool>();
+      };
+      o.swing_flat_start = flag("start");
+      o.swing_flat_end = flag("end");
+    }
   }
   if (p.contains("clearance")) {
     if (!p["clearance"].is_number())
@@ -122,7 +145,9 @@ ConstraintOptions constraint_options(const Json& doc, const std::string& source)
 
 Json evaluate_report(const ModelWithKernels& mk, const Trajectory& t,
                      const std::vector<Constraint>& constraints, double s) {
-  const std::vector<double> v = point_signals(*mk.kernels, t, s);
+  TrajectorySample x;
+  std::vector<double> v;
+  point_signals(*mk.kernels, t, s, x, v);
   Json r = {{"s", s}, {"t", s * t.duration()}};
   r.update(signal_report(mk, [&](int k) { return v[k]; }));
   Json values = Json::object(), limits = Json::object();

@@ -16,6 +16,11 @@ namespace safemotion {
 /// The constraint options a trajectory file's "problem" block states (zmp.x, zmp.y as
 /// [min, max], zmp.form "ratio" or "ratio_free", contact.normal_min in newtons (0 when absent),
 /// clearance); limits come from the model.
+/// The signal values at s in the layout of piece_enclosure.hpp (inputs, then the double kernel's
+/// outputs) into V; X is scratch for the spline sample.
+void point_signals(const KernelSet& k, const Trajectory& t, double s, TrajectorySample& x,
+                   std::vector<double>& v);
+
 ConstraintOptions constraint_options(const nlohmann::ordered_json& doc, const std::string& source);
 
 /// Every signal and constraint of T at normalised time S, from the double kernel.

@@ -85,6 +85,16 @@ Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
   Json discretisation = Json::object();
   if (d.method == MethodKind::Classical) discretisation["grid"] = d.grid;
   discretisation.update(planner::safe_discretisation_json(d));
+  Json solver = {{"tol", p.solver.tol},
+                 {"max_iterations", p.solver.max_iterations},
+                 {"restarts", p.solver.restarts},
+                 {"margin", p.solver.margin}};
+  // Recorded only when set, so that a batch written before these keys existed still resumes.
+  const SolverSettings defaults;
+  if (p.solver.classical_start) solver["start"] = "classical";
+  if (p.solver.stall_change != defaults.stall_change)
+    solver["stall_change"] = p.solver.stall_change;
+  if (p.solver.stall_hover != defaults.stall_hover) solver["stall_hover"] = p.solver.stall_hover;
   return {{"problem_file", options.problem_file},
           {"method", d.method == MethodKind::Safe ? "safe" : "classical"},
           {"cost", p.cost == CostKind::Time ? "time" : "energy"},
@@ -95,11 +105,7 @@ Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
             {"plane", p.model.plane}}},
           {"problem", problem},
           {"discretisation", discretisation},
-          {"solver",
-           {{"tol", p.solver.tol},
-            {"max_iterations", p.solver.max_iterations},
-            {"restarts", p.solver.restarts},
-            {"margin", p.solver.margin}}},
+          {"solver", solver},
           {"dense_samples", options.dense_samples}};
 }
 

@@ -15,6 +15,7 @@ add_library(safemotion_planner
   continuity.cpp
   integrity.cpp
   plan.cpp
+  step_figures.cpp
   summary.cpp
 )
 target_link_libraries(safemotion_planner PUBLIC safemotion_runtime PRIVATE PkgConfig::IPOPT)

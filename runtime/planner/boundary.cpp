@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "frontend/errors.hpp"
+#include "runtime/bound/constraints.hpp"
 
 namespace safemotion::planner {
 namespace {
@@ -228,8 +229,22 @@ bool chain_is_mirror_symmetric(const Model& model, const KernelSet& k, double* d
   return worst <= kSymmetryTolerance;
 }
 
+bool swing_sole_flat(const Problem& problem, const PoseTarget& target) {
+  return !problem.swing_sole.empty() && target.z && *target.z == problem.swing_clearance &&
+         target.pitch && *target.pitch == 0.0 && target.roll.value_or(0.0) == 0.0;
+}
+
 BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, const KernelSet& k) {
   BoundaryChoice out;
+  if (problem.cyclic != CyclicMode::None && swing_sole_flat(problem, problem.start))
+    throw UserError(describe(
+        problem.source, "trajectory.cyclic",
+        "cyclic: none for a swing sole that starts flat on the ground (swing.sole with start z = "
+        "swing.clearance, pitch 0)",
+        cyclic_name(problem.cyclic),
+        "the mirrored end posture puts the new swing sole as far below the ground as the old one "
+        "starts above it, so only an exact contact works, which no solver reaches; plan "
+        "rest-to-rest (cyclic: none, boundary.rest: true)"));
   const bool planar = pure_pitch(model, k);
   out.planar = planar;
   const Pose zero = pose_at(k, std::vector<double>(static_cast<size_t>(model.nq()), 0.0));
@@ -243,10 +258,18 @@ BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, c
   const Wanted ends[2] = {{"start", &problem.start, 0.0}, {"end", &problem.end, 1.0}};
   std::vector<PoseEquality> candidates[2];
   for (int e = 0; e < 2; ++e) {
+    const bool flat = swing_sole_flat(problem, *ends[e].target);
     for (PoseComponent c : kAll) {
       const std::optional<double> t = target_of(*ends[e].target, c);
       if (!t) continue;
       const std::string name = std::string(ends[e].end) + "." + component_name(c);
+      if (flat &&
+          (c == PoseComponent::Z || c == PoseComponent::Pitch || c == PoseComponent::Roll)) {
+        out.notes.push_back(
+            name + " dropped: the swing sole flat on the ground instead (rows swing_flat_" +
+            ends[e].end + ", every corner within " + number(kFlatBand) + " m above the clearance)");
+        continue;
+      }
       if (planar && !in_plane(c)) {
         const double constant = component_of(zero, c, planar);
         if (std::fabs(pose_residual(c, constant, *t)) > kSameTarget)

@@ -56,9 +56,17 @@ struct BoundaryChoice {
   std::vector<std::string> notes;  // what was dropped, and why
 };
 
+/// True when PROBLEM has a swing sole and TARGET puts it flat at the clearance height (z =
+/// swing.clearance, pitch 0, roll 0 or not given): that end's z, pitch and roll equalities are
+/// then replaced by the instant rows swing_flat_start / swing_flat_end (constraints.hpp), every
+/// corner within kFlatBand above the clearance, which a solver can meet with a margin.
+bool swing_sole_flat(const Problem& problem, const PoseTarget& target);
+
 /// The equalities for PROBLEM's start and end targets on MODEL (kernels K). Throws UserError
 /// (naming problem.source) for a target a planar chain cannot reach (y, roll, yaw not its
-/// constants).
+/// constants), and for a swing sole flat on the ground at the start under a mirror or periodic
+/// condition (the mirrored end posture puts the new swing sole as far below the ground as the
+/// old one started above it: only an exact 0 works, which no solver reaches).
 BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, const KernelSet& k);
 
 /// True when the chain is left-right symmetric under the mirror permutation of its joints (see

@@ -23,12 +23,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::vector<Affine> functions(const std::vector<Constraint>& constraints) {
-  std::vector<Affine> gs;
-  for (const Constraint& c : constraints) gs.push_back(c.g);
-  return gs;
-}
-
 std::string number(double v) {
   std::ostringstream s;
   s.precision(6);
@@ -36,18 +30,25 @@ std::string number(double v) {
   return s.str();
 }
 
-/// Signals at s in the piece_enclosure.hpp layout, from the double kernel.
-void point_signals(const KernelSet& k, const Trajectory& t, double s, TrajectorySample& x,
-                   std::vector<double>& v) {
-  t.sample(s, x);
-  v.resize(static_cast<size_t>(k.inputs() + k.outputs()));
-  const size_t n = x.q.size();
-  for (size_t i = 0; i < n; ++i) {
-    v[i] = x.q[i];
-    v[n + i] = x.qd[i];
-    v[2 * n + i] = x.qdd[i];
-  }
-  k.values(v.data(), v.data() + k.inputs());
+std::vector<Affine> functions(const std::vector<Constraint>& constraints,
+                              const std::vector<size_t>& which) {
+  std::vector<Affine> gs;
+  for (size_t c : which) gs.push_back(constraints[c].g);
+  return gs;
+}
+
+/// A guaranteed upper bound of an instant constraint's g at its instant: the natural interval
+/// extension over the one-point interval [at, at] (its width is the rounding only).
+double instant_bound(IntervalBounder& bounder, const Constraint& c) {
+  BoundSettings point;
+  point.form = Form::Natural;
+  point.splits = 1;
+  return bounder.uniform({c.g}, *c.at, *c.at, point)[0].enclosure.hi;
+}
+
+std::string where(const CertificateEntry& e, int intervals) {
+  if (e.interval < 0) return "at s = " + number(e.s0);
+  return "on interval " + std::to_string(e.interval + 1) + " of " + std::to_string(intervals);
 }
 
 }  // namespace
@@ -68,7 +69,8 @@ Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
     b.splits = settings.splits;
     const InputEnclosures inputs(trajectory);
     IntervalBounder bounder(kernels, inputs);
-    const std::vector<Affine> gs = functions(constraints);
+    const std::vector<size_t> whole = whole_motion_rows(constraints);
+    const std::vector<Affine> gs = functions(constraints, whole);
     for (int k = 0; k < settings.intervals; ++k) {
       const double s0 = split_point(0.0, 1.0, k, settings.intervals),
                    s1 = split_point(0.0, 1.0, k + 1, settings.intervals);
@@ -84,8 +86,12 @@ Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
         for (size_t g = 0; g < gs.size(); ++g) upper[g] = bounds[g].enclosure.hi;
       }
       for (size_t g = 0; g < gs.size(); ++g)
-        c.entries.push_back({static_cast<int>(g), k, s0, s1, upper[g], constraints[g].limit});
+        c.entries.push_back(
+            {static_cast<int>(whole[g]), k, s0, s1, upper[g], constraints[whole[g]].limit});
     }
+    for (size_t i : instant_rows(constraints))
+      c.entries.push_back({static_cast<int>(i), -1, *constraints[i].at, *constraints[i].at,
+                           instant_bound(bounder, constraints[i]), constraints[i].limit});
     c.evaluations = bounder.evaluations();
     int failed = 0;
     const CertificateEntry* worst = nullptr;
@@ -104,9 +110,8 @@ Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
     if (failed > 0 && worst)
       c.failure = std::to_string(failed) + " of " + std::to_string(c.entries.size()) +
                   " bounds exceed their limits (worst: " +
-                  constraints[static_cast<size_t>(worst->constraint)].name + " on interval " +
-                  std::to_string(worst->interval + 1) + " of " +
-                  std::to_string(settings.intervals) + ", bound " + number(worst->bound) +
+                  constraints[static_cast<size_t>(worst->constraint)].name + " " +
+                  where(*worst, settings.intervals) + ", bound " + number(worst->bound) +
                   " > limit " + number(worst->limit) + ")";
   } catch (const std::exception& e) {
     c.certified = false;
@@ -124,15 +129,20 @@ DenseCheck dense_check(const KernelSet& kernels, const Trajectory& trajectory,
   d.items.assign(constraints.size(), {-std::numeric_limits<double>::infinity(), 0.0});
   TrajectorySample x;
   std::vector<double> v;
+  const std::vector<size_t> whole = whole_motion_rows(constraints);
   for (int i = 0; i < d.samples; ++i) {
     const double s = split_point(0.0, 1.0, i, d.samples - 1);
     point_signals(kernels, trajectory, s, x, v);
-    for (size_t c = 0; c < constraints.size(); ++c) {
+    for (size_t c : whole) {
       const double g = evaluate_affine(constraints[c].g, v);
       if (g > d.items[c].worst || std::isnan(g)) {
         d.items[c] = {g, s};
       }
     }
+  }
+  for (size_t c : instant_rows(constraints)) {
+    point_signals(kernels, trajectory, *constraints[c].at, x, v);
+    d.items[c] = {evaluate_affine(constraints[c].g, v), *constraints[c].at};
   }
   for (size_t c = 0; c < constraints.size(); ++c)
     if (!(d.items[c].worst <= constraints[c].limit)) d.violated = true;
@@ -150,18 +160,22 @@ FineBounds fine_bounds(const KernelSet& kernels, const Trajectory& trajectory,
   f.settings.splits = std::max(settings.splits, 1);
   const InputEnclosures inputs(trajectory);
   IntervalBounder bounder(kernels, inputs);
-  const std::vector<Affine> gs = functions(constraints);
+  const std::vector<size_t> whole = whole_motion_rows(constraints);
+  const std::vector<Affine> gs = functions(constraints, whole);
   const std::vector<Bound> b = bounder.uniform(gs, 0.0, 1.0, f.settings);
+  std::vector<double> upper(constraints.size());
+  for (size_t w = 0; w < whole.size(); ++w) upper[whole[w]] = b[w].enclosure.hi;
+  for (size_t c : instant_rows(constraints)) upper[c] = instant_bound(bounder, constraints[c]);
   f.certified = true;
   for (size_t c = 0; c < constraints.size(); ++c) {
     FineBounds::Item item;
-    item.bound = b[c].enclosure.hi;
+    item.bound = upper[c];
     item.lower = -std::numeric_limits<double>::infinity();
     const double limit = constraints[c].limit;
     const bool seen_violated = dense && !(dense->items[c].worst <= limit);
-    if (!(item.bound <= limit) && !seen_violated) {
-      const IntervalBounder::Adaptive a =
-          bounder.adaptive(gs[c], 0.0, 1.0, f.settings, 0.0, limit, settings.max_refinement);
+    if (!(item.bound <= limit) && !seen_violated && !constraints[c].at) {
+      const IntervalBounder::Adaptive a = bounder.adaptive(constraints[c].g, 0.0, 1.0, f.settings,
+                                                           0.0, limit, settings.max_refinement);
       item.refined = true;
       item.lower = a.lower;
       if (a.upper < item.bound || std::isnan(item.bound)) item.bound = a.upper;
@@ -189,14 +203,18 @@ Json certificate_json(const Certificate& c, const std::vector<Constraint>& const
   if (std::isfinite(c.worst_margin)) j["worst_margin"] = c.worst_margin;
   j["evaluations"] = c.evaluations;
   Json entries = Json::array();
-  for (const CertificateEntry& e : c.entries)
-    entries.push_back({{"constraint", constraints[static_cast<size_t>(e.constraint)].name},
-                       {"interval", e.interval},
-                       {"from", e.s0},
-                       {"to", e.s1},
-                       {"bound", e.bound},
-                       {"limit", e.limit},
-                       {"margin", e.margin()}});
+  for (const CertificateEntry& e : c.entries) {
+    Json entry = {{"constraint", constraints[static_cast<size_t>(e.constraint)].name}};
+    if (e.interval < 0) {
+      entry["at"] = e.s0;
+    } else {
+      entry["interval"] = e.interval;
+      entry["from"] = e.s0;
+      entry["to"] = e.s1;
+    }
+    entry.update({{"bound", e.bound}, {"limit", e.limit}, {"margin", e.margin()}});
+    entries.push_back(entry);
+  }
   j["entries"] = entries;
   return j;
 }

@@ -30,9 +30,9 @@ namespace safemotion::planner {
 
 struct CertificateEntry {
   int constraint = 0;
-  int interval = 0;
-  double s0 = 0.0, s1 = 0.0;
-  double bound = 0.0;  // guaranteed: g(s) <= bound for s in [s0, s1]
+  int interval = 0;           // -1 for an instant constraint (Constraint::at)
+  double s0 = 0.0, s1 = 0.0;  // s0 == s1 == at for an instant constraint
+  double bound = 0.0;         // guaranteed: g(s) <= bound for s in [s0, s1]
   double limit = 0.0;
   double margin() const { return limit - bound; }
 };
@@ -41,7 +41,8 @@ struct Certificate {
   Discretisation settings;  // form, order, intervals, splits (and tol) used
   bool certified = false;
   std::string failure;                    // why not certified (empty when certified)
-  std::vector<CertificateEntry> entries;  // interval-major, constraint order within
+  std::vector<CertificateEntry> entries;  // interval-major, constraint order within; then the
+                                          // instant constraints
   double worst_margin = 0.0;
   long evaluations = 0;
   double seconds = 0.0;

@@ -32,31 +32,53 @@ std::string claim_problem(const Json& cert, const std::vector<Constraint>& state
       cert["intervals"].get<long>() < 1)
     return "no interval count";
   const long intervals = cert["intervals"].get<long>();
-  std::map<std::string, double> limit;
-  for (const Constraint& c : stated) limit[c.name] = c.limit;
+  std::map<std::string, const Constraint*> stated_by_name;
+  for (const Constraint& c : stated) stated_by_name[c.name] = &c;
   std::map<std::string, std::set<long>> seen;
+  std::map<std::string, int> instants;             // instant entries per constraint
   std::map<long, std::pair<double, double>> span;  // interval -> [from, to], the same for all rows
   for (const Json& e : cert["entries"]) {
+    const bool instant = e.is_object() && e.contains("at");
+    const auto number = [&](const char* key) { return e.contains(key) && e[key].is_number(); };
     if (!e.is_object() || !e.contains("constraint") || !e["constraint"].is_string() ||
-        !e.contains("bound") || !e["bound"].is_number() || !e.contains("limit") ||
-        !e["limit"].is_number() || !e.contains("interval") || !e["interval"].is_number_integer() ||
-        !e.contains("from") || !e["from"].is_number() || !e.contains("to") || !e["to"].is_number())
+        !number("bound") || !number("limit") ||
+        (instant ? !number("at") || e.contains("interval")
+                 : !e.contains("interval") || !e["interval"].is_number_integer() ||
+                       !number("from") || !number("to")))
       return "a malformed entry " + e.dump();
-    const std::pair<double, double> ft{e["from"].get<double>(), e["to"].get<double>()};
-    const auto [where, fresh] = span.emplace(e["interval"].get<long>(), ft);
-    if (!fresh && where->second != ft) return "two spans for interval " + e["interval"].dump();
     const std::string name = e["constraint"].get<std::string>();
-    const auto it = limit.find(name);
-    if (it == limit.end()) return "an entry for " + name + ", which the file does not state";
-    if (e["limit"].get<double>() != it->second)
+    const auto it = stated_by_name.find(name);
+    if (it == stated_by_name.end())
+      return "an entry for " + name + ", which the file does not state";
+    const Constraint& c = *it->second;
+    if (e["limit"].get<double>() != c.limit)
       return "the entry for " + name + " has limit " + e["limit"].dump() + ", the file states " +
-             Json(it->second).dump();
-    if (!(e["bound"].get<double>() <= it->second))
-      return "the entry for " + name + " on interval " + e["interval"].dump() + " has bound " +
-             e["bound"].dump() + " > limit " + e["limit"].dump();
+             Json(c.limit).dump();
+    const std::string where =
+        instant ? "at s = " + e["at"].dump() : "on interval " + e["interval"].dump();
+    if (!(e["bound"].get<double>() <= c.limit))
+      return "the entry for " + name + " " + where + " has bound " + e["bound"].dump() +
+             " > limit " + e["limit"].dump();
+    if (instant != c.at.has_value())
+      return "an entry for " + name + " " + where + ", which the file states " +
+             (c.at ? "at s = " + Json(*c.at).dump() + " only" : "over the whole motion");
+    if (instant) {
+      if (e["at"].get<double>() != *c.at)
+        return "the entry for " + name + " at s = " + e["at"].dump() +
+               ", which the file states at " + Json(*c.at).dump();
+      ++instants[name];
+      continue;
+    }
+    const std::pair<double, double> ft{e["from"].get<double>(), e["to"].get<double>()};
+    const auto [at, fresh] = span.emplace(e["interval"].get<long>(), ft);
+    if (!fresh && at->second != ft) return "two spans for interval " + e["interval"].dump();
     seen[name].insert(e["interval"].get<long>());
   }
   for (const Constraint& c : stated) {
+    if (c.at) {
+      if (instants[c.name] != 1) return "no single entry for " + c.name + " at its instant";
+      continue;
+    }
     const std::set<long>& k = seen[c.name];
     if (static_cast<long>(k.size()) != intervals || *k.begin() != 0 || *k.rbegin() != intervals - 1)
       return "no entry for " + c.name + " on some of the " + std::to_string(intervals) +
@@ -192,6 +214,12 @@ Json coverage_json(const std::vector<Constraint>& checked, const Model& model,
     no.push_back("contact not checked: the file has no zmp bound, sole or friction");
   family("friction_", "contact: Coulomb friction", "the file gives no contact.friction");
   family("swing_clearance", "swing sole corners above the ground", "the file gives no swing.sole");
+  family("swing_lift", "swing sole lifted (every corner, at one instant)",
+         "the file gives no swing.lift");
+  const int flat = rows("swing_flat_start") + rows("swing_flat_end");
+  if (flat > 0)
+    yes.push_back("swing sole flat on the ground at the ends, within " + Json(kFlatBand).dump() +
+                  " m (" + std::to_string(flat) + " rows)");
   if (rows("clearance") > 0) yes.push_back("swing tip origin clearance (1 row)");
   return {{"checked", yes}, {"not_checked", no}};
 }

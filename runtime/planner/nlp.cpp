@@ -59,13 +59,14 @@ PlannerNlp::PlannerNlp(const KernelSet& kernels, NlpSpec spec)
   if (!(spec_.duration.first > 0.0 && spec_.duration.first <= spec_.duration.second))
     throw std::invalid_argument("planner: duration bounds must satisfy 0 < min <= max");
   const Discretisation& d = spec_.discretisation;
-  for (const Constraint& c : spec_.constraints) gs_.push_back(c.g);
+  whole_ = whole_motion_rows(spec_.constraints);
+  for (size_t c : whole_) gs_.push_back(spec_.constraints[c].g);
   const int nc = static_cast<int>(gs_.size());
   if (d.method == MethodKind::Classical) {
     if (d.grid < 1) throw std::invalid_argument("planner: the grid needs at least one point");
     for (int k = 0; k < d.grid; ++k) {
       const double s = d.grid == 1 ? 0.5 : split_point(0.0, 1.0, k, d.grid - 1);
-      for (int c = 0; c < nc; ++c) rows_.push_back({c, k, s, s});
+      for (int c = 0; c < nc; ++c) rows_.push_back({static_cast<int>(whole_[c]), k, s, s});
     }
   } else {
     if (d.intervals < 1 || d.splits < 1)
@@ -81,8 +82,13 @@ PlannerNlp::PlannerNlp(const KernelSet& kernels, NlpSpec spec)
     for (int k = 0; k < d.intervals; ++k) {
       const double s0 = split_point(0.0, 1.0, k, d.intervals),
                    s1 = split_point(0.0, 1.0, k + 1, d.intervals);
-      for (int c = 0; c < nc; ++c) rows_.push_back({c, k, s0, s1});
+      for (int c = 0; c < nc; ++c) rows_.push_back({static_cast<int>(whole_[c]), k, s0, s1});
     }
+  }
+  grouped_rows_ = rows_.size();
+  for (size_t c : instant_rows(spec_.constraints)) {
+    const double at = *spec_.constraints[c].at;
+    rows_.push_back({static_cast<int>(c), -1, at, at});
   }
   if (spec_.cost == CostKind::Energy)
     gauss_legendre(spec_.quadrature_points, gl_nodes_, gl_weights_);
@@ -129,7 +135,8 @@ void PlannerNlp::build_structure() {
   for (const PoseEquality& e : spec_.equalities) emit(row_columns(pose_signals, e.s, e.s));
   for (const InequalityRow& r : rows_) {
     std::vector<int> signals;
-    for (const auto& [k, w] : gs_[static_cast<size_t>(r.constraint)].terms) signals.push_back(k);
+    for (const auto& [k, w] : spec_.constraints[static_cast<size_t>(r.constraint)].g.terms)
+      signals.push_back(k);
     emit(row_columns(signals, r.s0, r.s1));
   }
 }
@@ -255,7 +262,7 @@ bool PlannerNlp::evaluate(const double* x) {
     const Discretisation& d = spec_.discretisation;
     const size_t nc = gs_.size();
     if (d.method == MethodKind::Classical) {
-      for (size_t r = 0; r < rows_.size(); r += nc) {
+      for (size_t r = 0; r < grouped_rows_; r += nc) {
         point(t, rows_[r].s0, false, p);
         for (size_t c = 0; c < nc; ++c) {
           eval_.g[ne + r + c] = evaluate_affine(gs_[c], p.signals);
@@ -265,7 +272,7 @@ bool PlannerNlp::evaluate(const double* x) {
     } else {
       const InputEnclosures inputs(t);
       IntervalBounder bounder(kernels_, inputs);
-      for (size_t r = 0; r < rows_.size(); r += nc) {
+      for (size_t r = 0; r < grouped_rows_; r += nc) {
         const double s0 = rows_[r].s0, s1 = rows_[r].s1;
         if (d.tol > 0.0) {
           for (size_t c = 0; c < nc; ++c) {
@@ -276,19 +283,42 @@ bool PlannerNlp::evaluate(const double* x) {
           }
         } else {
           const std::vector<Bound> b = bounder.uniform(gs_, s0, s1, bound_settings_);
-          for (size_t c = 0; c < nc; ++c) {
-            eval_.g[ne + r + c] = b[c].enclosure.hi;
-            eval_.points[r + c] = 0.5 * b[c].worst_lo + 0.5 * b[c].worst_hi;
-          }
+          for (size_t c = 0; c < nc; ++c) eval_.g[ne + r + c] = b[c].enclosure.hi;
+          sampled_maxima(t, s0, s1, d.splits, r, p);
         }
       }
       counters_.interval_evaluations += bounder.evaluations();
+    }
+    // Instant rows: the value at their instant, for either method (certify bounds it there).
+    for (size_t r = grouped_rows_; r < rows_.size(); ++r) {
+      point(t, rows_[r].s0, false, p);
+      const Constraint& c = spec_.constraints[static_cast<size_t>(rows_[r].constraint)];
+      eval_.g[ne + r] = evaluate_affine(c.g, p.signals);
+      eval_.points[r] = rows_[r].s0;
     }
   } catch (const std::invalid_argument&) {
     return false;  // no trajectory for this X (T <= 0 or not finite)
   }
   eval_.ok = all_finite(eval_.g);
   return eval_.ok;
+}
+
+void PlannerNlp::sampled_maxima(const Trajectory& t, double s0, double s1, int splits, size_t r,
+                                Point& p) {
+  const size_t nc = gs_.size();
+  std::vector<double> best(nc, -kInf);
+  const int samples = 2 * splits;
+  for (int i = 0; i <= samples; ++i) {
+    const double s = split_point(s0, s1, i, samples);
+    point(t, s, false, p);
+    for (size_t c = 0; c < nc; ++c) {
+      const double v = evaluate_affine(gs_[c], p.signals);
+      if (v > best[c] || i == 0) {
+        best[c] = v;
+        eval_.points[r + c] = s;
+      }
+    }
+  }
 }
 
 bool PlannerNlp::constraints(const double* x, double* g) {
@@ -320,7 +350,8 @@ bool PlannerNlp::jacobian(const double* x, double* jac) {
     for (size_t r = 0; r < rows_.size(); ++r) {
       const Point& p = get(eval_.points[r]);
       double* row = eval_.jac.data() + (ne + r) * static_cast<size_t>(nv);
-      for (const auto& [k, w] : gs_[static_cast<size_t>(rows_[r].constraint)].terms) {
+      for (const auto& [k, w] :
+           spec_.constraints[static_cast<size_t>(rows_[r].constraint)].g.terms) {
         const double* src = p.dsignals.data() + static_cast<size_t>(k * nv);
         for (int v = 0; v < nv; ++v) row[v] += w * src[v];
       }
@@ -382,7 +413,7 @@ std::vector<double> PlannerNlp::point_values(const double* x, double s) {
   Point p;
   point(t, s, false, p);
   std::vector<double> out;
-  for (const Affine& g : gs_) out.push_back(evaluate_affine(g, p.signals));
+  for (const Constraint& c : spec_.constraints) out.push_back(evaluate_affine(c.g, p.signals));
   return out;
 }
 

@@ -23,8 +23,12 @@
 // involved. With one cubic segment a position row has 4 entries, a velocity row 5, a torque or
 // ZMP row 19.
 //
-// Rows: the equalities first, then the inequalities, grouped by grid point or interval k and,
-// within a group, in the constraint order: row = equalities + k * constraints + c.
+// Instant constraints (Constraint::at) are one row each, g at that s for either method, after
+// the others.
+//
+// Rows: the equalities first, then the inequalities over the whole motion, grouped by grid point
+// or interval k and, within a group, in the constraint order (of those constraints: row =
+// equalities + k * whole-motion constraints + c); then one row per instant constraint.
 #pragma once
 
 #include <map>
@@ -65,8 +69,8 @@ struct NlpCounters {
   long point_evaluations = 0;       // double or derivative kernel calls
 };
 
-/// An inequality row: constraint CONSTRAINT at grid point or interval INDEX, over [s0, s1]
-/// (s0 == s1 for a grid point).
+/// An inequality row: constraint CONSTRAINT (spec order) at grid point or interval INDEX, over
+/// [s0, s1] (s0 == s1 for a grid point; INDEX -1 and s0 == s1 == at for an instant constraint).
 struct InequalityRow {
   int constraint = 0;
   int index = 0;
@@ -130,6 +134,9 @@ class PlannerNlp {
   };
   void point(const Trajectory& t, double s, bool gradients, Point& out);
   bool evaluate(const double* x);  // constraint values, cached by x
+  /// For each constraint, the sampled point of [s0, s1] (sub-interval ends and middles) where g
+  /// is largest: where the gradient of row group R is taken.
+  void sampled_maxima(const Trajectory& t, double s0, double s1, int splits, size_t r, Point& p);
   double equality_value(const PoseEquality& eq, const Point& p, double* grad_out) const;
   void build_structure();
 
@@ -138,8 +145,10 @@ class PlannerNlp {
   BSpline basis_;
   CyclicMap map_;
   BoundSettings bound_settings_;
-  std::vector<Affine> gs_;
+  std::vector<size_t> whole_;  // the whole-motion constraints (spec order), one per row of a group
+  std::vector<Affine> gs_;     // their functions
   std::vector<InequalityRow> rows_;
+  size_t grouped_rows_ = 0;  // rows_ before the instant ones
   std::vector<std::pair<int, int>> structure_;
   std::vector<double> gl_nodes_, gl_weights_;
   NlpCounters counters_;

@@ -38,30 +38,43 @@ Json method_json(const Problem& p) {
   return j;
 }
 
-Json solver_json(const PlanResult& r, const PlannerNlp& nlp, const IpoptSettings& settings) {
+Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& nlp,
+                 const IpoptSettings& settings) {
   const NlpCounters& n = r.counters;
   Json eq = Json::array();
   for (const PoseEquality& e : r.boundary.equalities) eq.push_back(e.name);
-  return {{"name", ipopt_version()},
-          {"status", r.solve.status},
-          {"iterations", r.solve.iterations},
-          {"restarts", r.solve.restarts},
-          {"restarts_allowed", settings.restarts},
-          {"cost", r.solve.cost},
-          {"seconds", r.solve.seconds},
-          {"cpu_seconds", r.solve.cpu_seconds},
-          {"evaluations",
-           {{"cost", n.cost_evaluations},
-            {"constraints", n.constraint_evaluations},
-            {"jacobians", n.jacobian_evaluations},
-            {"interval_kernel", n.interval_evaluations},
-            {"point_kernel", n.point_evaluations}}},
-          {"variables", nlp.num_variables()},
-          {"equalities", eq},
-          {"end_equalities_implied", r.boundary.end_implied},
-          {"boundary_notes", r.boundary.notes},
-          {"inequalities", nlp.num_inequalities()},
-          {"options", ipopt_options_json(settings)}};
+  Json j = {{"name", ipopt_version()},
+            {"status", r.solve.status},
+            {"iterations", r.solve.iterations},
+            {"restarts", r.solve.restarts},
+            {"restarts_allowed", settings.restarts},
+            {"cost", r.solve.cost},
+            {"seconds", r.solve.seconds},
+            {"cpu_seconds", r.solve.cpu_seconds},
+            {"evaluations",
+             {{"cost", n.cost_evaluations},
+              {"constraints", n.constraint_evaluations},
+              {"jacobians", n.jacobian_evaluations},
+              {"interval_kernel", n.interval_evaluations},
+              {"point_kernel", n.point_evaluations}}},
+            {"variables", nlp.num_variables()},
+            {"equalities", eq},
+            {"end_equalities_implied", r.boundary.end_implied},
+            {"boundary_notes", r.boundary.notes},
+            {"inequalities", nlp.num_inequalities()},
+            {"options", ipopt_options_json(settings)},
+            {"stall_rule",
+             {{"iterations", settings.stall_iterations},
+              {"change", settings.stall_change},
+              {"hover", settings.stall_hover},
+              {"mu", settings.stall_mu}}}};
+  if (r.classical_start) {
+    const SolveOutcome& c = *r.classical_start;
+    j["start"] = {{"method", "classical"}, {"grid", problem.discretisation.grid},
+                  {"status", c.status},    {"iterations", c.iterations},
+                  {"seconds", c.seconds},  {"used", c.converged && !c.x.empty()}};
+  }
+  return j;
 }
 
 }  // namespace
@@ -96,10 +109,22 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   settings.max_iterations = problem.solver.max_iterations;
   settings.memory = std::min(100, std::max(6, 2 * nlp.num_variables()));
   settings.stall_iterations = kStallIterations;
+  settings.stall_change = problem.solver.stall_change;
+  settings.stall_hover = problem.solver.stall_hover;
   settings.restarts = problem.solver.restarts;
   settings.verbose = options.verbose;
   settings.extra_options = options.ipopt_options;
-  r.solve = solve_with_ipopt(nlp, r.x0, settings);
+  std::vector<double> start = r.x0;
+  if (problem.solver.classical_start && problem.discretisation.method == MethodKind::Safe) {
+    Problem classical = problem;
+    classical.discretisation.method = MethodKind::Classical;
+    PlannerNlp grid(kernels,
+                    make_nlp_spec(classical, model, tightened(r.constraints, problem.solver.margin),
+                                  r.boundary));
+    r.classical_start = solve_with_ipopt(grid, r.x0, settings);
+    if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
+  }
+  r.solve = solve_with_ipopt(nlp, start, settings);
   r.counters = nlp.counters();
   r.status = r.solve.status;
   if (!r.solve.converged || r.solve.x.empty()) {
@@ -114,6 +139,7 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   const Trajectory trajectory = nlp.trajectory(r.solve.x.data());
   r.certificate = certify(kernels, trajectory, r.constraints, problem.discretisation);
   r.dense = dense_check(kernels, trajectory, r.constraints, options.dense_samples);
+  r.figures = step_figures(mk.model, kernels, trajectory, r.constraints, options.dense_samples);
   r.certified = r.certificate->certified;
   const bool safe = problem.discretisation.method == MethodKind::Safe;
   if (safe && !r.certified) {
@@ -136,13 +162,15 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   Json& extra = doc.extra;
   extra["problem"] = problem_json(problem, model);
   extra["method"] = method_json(problem);
-  extra["solver"] = solver_json(r, nlp, settings);
+  extra["solver"] = solver_json(r, problem, nlp, settings);
   Json cert = certificate_json(*r.certificate, r.constraints);
   cert["model_hash"] = codegen::model_hash(mk.model);
   cert["constraints_hash"] = constraint_set_hash(r.constraints, extra["problem"]);
   if (!safe) cert["note"] = "computed for a classical plan; not required for its status";
   extra["certificate"] = cert;
   extra["dense_check"] = dense_json(*r.dense, r.constraints);
+  const Json figures = step_figures_json(*r.figures);
+  if (!figures.empty()) extra["step_figures"] = figures;
   extra["certified"] = r.certified;
   r.document = std::move(doc);
   return r;

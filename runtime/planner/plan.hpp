@@ -29,6 +29,7 @@
 #include "runtime/planner/initial_guess.hpp"
 #include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/nlp.hpp"
+#include "runtime/planner/step_figures.hpp"
 #include "runtime/problem/problem.hpp"
 #include "runtime/trajectory/trajectory_file.hpp"
 
@@ -47,12 +48,14 @@ struct PlanResult {
   std::string message;                         // one line for the user
   std::optional<TrajectoryDocument> document;  // set when there is something to write
   SolveOutcome solve;
+  std::optional<SolveOutcome> classical_start;  // solver.start: classical, for a safe solve
   NlpCounters counters;
   std::vector<double> x0;
   BoundaryChoice boundary;
   std::vector<Constraint> constraints;  // with the real limits
   std::optional<Certificate> certificate;
   std::optional<DenseCheck> dense;
+  std::optional<StepFigures> figures;  // sampled at the dense check's points
 };
 
 /// Solves PROBLEM on MK (the model and kernels of problem.model). Throws UserError on input

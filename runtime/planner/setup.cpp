@@ -134,6 +134,12 @@ ConstraintOptions problem_constraint_options(const Problem& problem, const Model
   o.clearance = problem.clearance;
   o.swing_sole = problem.swing_sole;
   o.swing_clearance = problem.swing_clearance;
+  if (!problem.swing_sole.empty()) {
+    o.swing_lift = problem.swing_lift;
+    o.swing_lift_at = problem.swing_lift_at();
+    o.swing_flat_start = swing_sole_flat(problem, problem.start);
+    o.swing_flat_end = swing_sole_flat(problem, problem.end);
+  }
   if (has_contact_rows(o)) o.min_normal_force = normal_force_minimum(problem.normal_min, model);
   return o;
 }
@@ -180,6 +186,7 @@ std::string constraint_set_hash(const std::vector<Constraint>& constraints, cons
     text << codegen::hex_escaped(c.name, "\\ ") << ' ' << c.kind << ' ' << c.limit << ' '
          << c.g.offset;
     for (const auto& [k, w] : c.g.terms) text << ' ' << k << ':' << w;
+    if (c.at) text << " at " << *c.at;
     text << '\n';
   }
   for (const char* key : {"cyclic", "rest", "rest_acceleration"})
@@ -246,8 +253,16 @@ Json problem_json(const Problem& p, const Model& model) {
     if (!p.sole.empty()) c["sole"] = polygon_json(p.sole);
     j["contact"] = c;
   }
-  if (!p.swing_sole.empty())
-    j["swing"] = {{"sole", polygon_json(p.swing_sole)}, {"clearance", p.swing_clearance}};
+  if (!p.swing_sole.empty()) {
+    Json w = {{"sole", polygon_json(p.swing_sole)}, {"clearance", p.swing_clearance}};
+    if (o.swing_lift) {
+      w["lift"] = *o.swing_lift;
+      w["lift_window"] = range_json(p.swing_lift_window);
+      w["lift_at"] = o.swing_lift_at;
+    }
+    w["flat"] = {{"start", o.swing_flat_start}, {"end", o.swing_flat_end}, {"band", kFlatBand}};
+    j["swing"] = w;
+  }
   if (p.clearance) j["clearance"] = *p.clearance;
   Json limits = Json::object();
   for (const auto& [name, o] : p.limits) {

@@ -73,10 +73,14 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
     out << "\n";
     if (worst)
       out << "  worst margin " << format("%.3g", worst->margin()) << " ("
-          << r.constraints[worst->constraint].name << ", interval " << worst->interval + 1 << " of "
-          << c.settings.intervals << ")\n";
+          << r.constraints[worst->constraint].name << ", "
+          << (worst->interval < 0 ? "at s = " + format("%.3g", worst->s0)
+                                  : "interval " + std::to_string(worst->interval + 1) + " of " +
+                                        std::to_string(c.settings.intervals))
+          << ")\n";
   }
   if (r.dense) out << "  dense check " << dense_line(r, t.duration()) << "\n";
+  if (r.figures) out << step_figures_lines(*r.figures, t.duration());
   return out.str();
 }
 

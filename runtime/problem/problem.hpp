@@ -56,6 +56,16 @@ struct SolverSettings {
   int restarts = 1;          // IpoptSettings::restarts: new starts after Ipopt gives up
   double margin = 1e-6;      // limits are tightened by this much while planning (relative to
                              // each limit's scale), so the certificate holds with no tolerance
+  /// solver.start: classical: a safe solve starts from the classical solve (grid points
+  /// discretisation.grid) of the same problem from the random guess, when that one converges.
+  /// The classical rows are smooth and cheap; the safe rows' max over sub-intervals switches
+  /// between pieces, which slows Ipopt far from a solution (models/hoap3/step5cm_physical.yaml).
+  bool classical_start = false;
+  /// The stall rule (IpoptSettings): stop at the best feasible point when its cost has not
+  /// improved by stall_change (relative) over 10 iterations that hover within stall_hover
+  /// (relative) of it. Termination only: the result is certified like any other.
+  double stall_change = 1e-8;
+  double stall_hover = 1e-6;
 };
 
 struct Problem {
@@ -75,7 +85,15 @@ struct Problem {
   std::vector<std::pair<double, double>> sole;  // contact.sole: root frame, metres
   std::vector<std::pair<double, double>> swing_sole;  // swing.sole: tip frame, metres
   double swing_clearance = 0.0;                       // swing.clearance: every corner z >= it
-  std::optional<double> clearance;                    // minimum tip height
+  /// swing.lift: the lowest corner reaches this height somewhere in swing.lift_window. Planned
+  /// and certified as every corner at least this high at the window's centre (swing_lift_at):
+  /// a sufficient condition, the same rows for every method.
+  std::optional<double> swing_lift;
+  std::pair<double, double> swing_lift_window{0.3, 0.7};
+  double swing_lift_at() const {
+    return 0.5 * (swing_lift_window.first + swing_lift_window.second);
+  }
+  std::optional<double> clearance;  // minimum tip height
   CostKind cost = CostKind::Time;
   Discretisation discretisation;
   SolverSettings solver;

@@ -531,9 +531,16 @@ std::vector<std::pair<double, double>> parse_polygon(const Reader& r, const Valu
 }
 
 void parse_swing(const Reader& r, const Value& v, Problem& p) {
-  const Block b(r, v, {"sole", "clearance"});
+  const Block b(r, v, {"sole", "clearance", "lift", "lift_window"});
   p.swing_sole = parse_polygon(r, b.require("sole", "the swing sole's corners in the tip frame"));
   if (const Value* x = b.find("clearance")) p.swing_clearance = r.number(*x, "a height (metres)");
+  if (const Value* x = b.find("lift"))
+    p.swing_lift = r.number_where(*x, "a height above the clearance (metres)",
+                                  [&](double h) { return h > p.swing_clearance; });
+  if (const Value* x = b.find("lift_window"))
+    p.swing_lift_window =
+        r.range(*x, "[from, to] with 0 <= from <= to <= 1 (normalised time)",
+                [](double a, double b) { return 0.0 <= a && a <= b && b <= 1.0; });
 }
 
 void parse_contact(const Reader& r, const Value& v, Problem& p) {
@@ -579,7 +586,9 @@ void parse_discretisation(const Reader& r, const Value& v, Discretisation& d) {
 }
 
 void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
-  const Block b(r, v, {"tol", "max_iterations", "restarts", "margin"});
+  const Block b(
+      r, v,
+      {"tol", "max_iterations", "restarts", "margin", "start", "stall_change", "stall_hover"});
   if (const Value* x = b.find("tol")) {
     s.tol = r.number_where(*x, "a number > 0", [](double t) { return t > 0.0; });
   }
@@ -587,6 +596,17 @@ void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
   if (const Value* x = b.find("restarts")) s.restarts = r.integer(*x, 0);
   if (const Value* x = b.find("margin")) {
     s.margin = r.number_where(*x, "a number >= 0", [](double m) { return m >= 0.0; });
+  }
+  auto fraction = [&](const char* key, double& out) {
+    if (const Value* x = b.find(key))
+      out =
+          r.number_where(*x, "a number in (0, 0.01]", [](double f) { return f > 0 && f <= 0.01; });
+  };
+  fraction("stall_change", s.stall_change);
+  fraction("stall_hover", s.stall_hover);
+  if (const Value* x = b.find("start")) {
+    const std::vector<std::string> starts = {"random", "classical"};
+    s.classical_start = r.choice(*x, starts) == 1;
   }
 }
 

@@ -25,14 +25,23 @@
 //                                               5% of the robot's weight) whenever a zmp bound,
 //                                               a sole or friction is given; |f_t| <= mu f_z; the
 //                                               ZMP inside the sole (planar chains: its x extent)
-//   swing:          { sole: POLYGON, clearance: METRES }  every corner of the swing sole (the
-//                                               tip frame) stays >= clearance high (default 0)
+//   swing:          { sole: POLYGON, clearance: METRES, lift: METRES, lift_window: [A, B] }
+//                                               every corner of the swing sole (the tip frame)
+//                                               stays >= clearance high (default 0); with lift,
+//                                               every corner >= lift at s = (A + B) / 2 (default
+//                                               window [0.3, 0.7]); a start or end flat on the
+//                                               ground (z = clearance, pitch and roll 0) holds
+//                                               every corner within 1e-5 m of the clearance
 //   POLYGON         [[x, y], [x, y], [x, y], ...]  convex, at least 3 corners, metres
 //   clearance:      NUMBER                      minimum tip height, metres
 //   cost:           time | energy
 //   discretisation: { method: classical | safe, grid: >= 2, intervals: >= 1, splits: >= 1,
 //                     form: natural | centered | taylor, order: 1..4, tol: >= 0 }
-//   solver:         { tol: > 0, max_iterations: >= 1, restarts: >= 0, margin: >= 0 }
+//   solver:         { tol: > 0, max_iterations: >= 1, restarts: >= 0, margin: >= 0,
+//                     start: random | classical, stall_change: (0, 0.01],
+//                     stall_hover: (0, 0.01] }  start classical: a safe solve starts where the
+//                                               classical one (from the random guess) ends;
+//                                               stall_*: the stall rule (ipopt_solver.hpp)
 //   seed:           NON-NEGATIVE INTEGER
 //
 // Only `model` is required; every other key and sub-key is optional and defaults to the field's

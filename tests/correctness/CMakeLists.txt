@@ -32,3 +32,21 @@ target_link_libraries(test_kernels PRIVATE safemotion_test_kernels safemotion_kd
 target_compile_definitions(test_kernels PRIVATE
                            SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}")
 gtest_discover_tests(test_kernels TEST_PREFIX "kernels." DISCOVERY_MODE PRE_TEST)
+
+# The main job's physical step, planned by safeplan, checked by KDL, MPFR and urdfdom alone.
+add_test(NAME physical_step.plan
+         COMMAND safeplan plan ${PROJECT_SOURCE_DIR}/models/hoap3/step5cm_physical.yaml
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/physical_step.json)
+set_tests_properties(physical_step.plan PROPERTIES FIXTURES_SETUP physical_step)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+add_executable(test_physical_step test_physical_step.cpp)
+add_dependencies(test_physical_step rerooted_models)
+target_link_libraries(test_physical_step PRIVATE safemotion_kdl_oracle safemotion_interval
+                                                 nlohmann_json::nlohmann_json GTest::gtest_main
+                                                 ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_compile_definitions(test_physical_step PRIVATE
+  SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
+  SAFEMOTION_PHYSICAL_STEP="${CMAKE_CURRENT_BINARY_DIR}/physical_step.json")
+gtest_discover_tests(test_physical_step TEST_PREFIX "physical_step." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES FIXTURES_REQUIRED physical_step)

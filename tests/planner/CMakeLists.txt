@@ -30,6 +30,9 @@ endfunction()
 # tampered certificates, a changed model, degree 1, zero URDF limits (one plan of the 5 cm step).
 safeplan_cli_test(verify_integrity)
 
+# The physical step's instant rows (lift, flat ends): planned, verified, refused when tampered.
+safeplan_cli_test(physical_certificate)
+
 # The planner's figures (median solve time, iterations, evaluations over seeds); not a test.
 add_executable(planner_figures planner_figures.cpp)
 target_include_directories(planner_figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

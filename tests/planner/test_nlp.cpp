@@ -211,6 +211,49 @@ TEST(Nlp, PeriodicAndRestJacobiansMatchFiniteDifferences) {
   }
 }
 
+TEST(Nlp, InstantRowsComeLastOneEachAndTheirJacobianMatchesFiniteDifferences) {
+  // The physical step's rows: swing-sole corners over the whole motion, flat at both ends and
+  // lifted at s = 0.5 (instant rows), the flat ends replacing the z and pitch equalities.
+  Problem p = step_problem(MethodKind::Classical, CostKind::Time);
+  p.control_points = 7;
+  p.cyclic = CyclicMode::None;
+  p.rest_order = 1;
+  p.discretisation.grid = 9;
+  p.swing_sole = {{-0.04, -0.0415}, {0.068, -0.0415}, {0.068, 0.0315}, {-0.04, 0.0315}};
+  p.swing_lift = 0.015;
+  auto b = build(p);
+  for (const PoseEquality& e : b->boundary.equalities) EXPECT_EQ(e.component, PoseComponent::X);
+  const std::vector<InequalityRow>& rows = b->nlp->rows();
+  ASSERT_GE(rows.size(), 12u);
+  for (size_t r = rows.size() - 12; r < rows.size(); ++r) {
+    const Constraint& c = b->constraints[rows[r].constraint];
+    ASSERT_TRUE(c.at) << c.name;
+    EXPECT_EQ(rows[r].index, -1);
+    EXPECT_EQ(rows[r].s0, *c.at);
+  }
+  for (size_t r = 0; r + 12 < rows.size(); ++r) EXPECT_FALSE(b->constraints[rows[r].constraint].at);
+  expect_jacobian_matches(*b);
+  // Safe: the instant rows are still g at their instant, exactly differentiable.
+  p.discretisation.method = MethodKind::Safe;
+  p.discretisation.form = "taylor";
+  p.discretisation.splits = 4;
+  auto s = build(p);
+  const std::vector<double> x = random_x(*s, 5);
+  const size_t n = s->nlp->num_variables(), m = s->nlp->num_constraints();
+  std::vector<double> jac(m * n);
+  ASSERT_TRUE(s->nlp->jacobian(x.data(), jac.data()));
+  for (size_t v = 0; v < n; ++v) {
+    const std::vector<double> fd = central(
+        [&](const std::vector<double>& y, std::vector<double>& out) {
+          ASSERT_TRUE(s->nlp->constraints(y.data(), out.data()));
+        },
+        x, v, m);
+    for (size_t r = m - 12; r < m; ++r)
+      ASSERT_NEAR(jac[r * n + v], fd[r], 1e-6 * std::fmax(1.0, std::fabs(fd[r])))
+          << "instant row " << r << ", variable " << v;
+  }
+}
+
 /// Safe rows: (a) each row's gradient is exactly the gradient of its constraint at the row's
 /// gradient point (eq. 21), checked against central differences of g(X, s) with s held; (b) it
 /// approximates the derivative of the guaranteed bound itself, to within the relative error the

@@ -92,6 +92,23 @@ TEST(ProblemFile, ShippedSevenCentimetreStep) {
   expect_paper_step(read_problem_file(kHoap3Dir + "/step7cm.yaml"), 0.07, 10);
 }
 
+TEST(ProblemFile, ShippedPhysicalStep) {
+  const Problem p = read_problem_file(kHoap3Dir + "/step5cm_physical.yaml");
+  EXPECT_EQ(p.cyclic, CyclicMode::None);
+  EXPECT_EQ(p.rest_order, 1);
+  EXPECT_EQ(p.friction, 0.5);
+  ASSERT_TRUE(p.normal_min);
+  EXPECT_TRUE(p.normal_min->fraction_of_weight);
+  EXPECT_EQ(p.normal_min->value, 0.5);
+  EXPECT_EQ(p.swing_sole.size(), 4u);
+  EXPECT_EQ(p.swing_clearance, 0.0);
+  EXPECT_EQ(p.swing_lift, 0.015);
+  EXPECT_EQ(p.swing_lift_at(), 0.5);
+  EXPECT_TRUE(p.solver.classical_start);
+  EXPECT_EQ(p.solver.stall_change, 1e-5);
+  EXPECT_EQ(p.solver.stall_hover, 1e-4);
+}
+
 TEST(ProblemFile, OnlyTheModelIsRequiredAndTheRestDefaults) {
   const Problem p = parse_text(kModel);
   const Problem defaults;
@@ -233,7 +250,8 @@ TEST(ProblemFile, UnknownKeyWithoutANearMissListsTheKeys) {
   const std::string message =
       user_error([] { parse_text(std::string(kModel) + "solver: {fancy: 1}"); });
   EXPECT_NE(message.find("inline.yaml:2:10: solver.fancy: unknown key; hint: the keys in solver "
-                         "are tol, max_iterations, restarts and margin"),
+                         "are tol, max_iterations, restarts, margin, start, stall_change and "
+                         "stall_hover"),
             std::string::npos)
       << message;
 }
@@ -375,6 +393,13 @@ const Malformed kMalformed[] = {
     {"solver_tol_zero", "solver.tol: expected a number > 0, got 0"},
     {"solver_iterations_text", "solver.max_iterations: expected an integer >= 1, got 'many'"},
     {"solver_restarts_negative", "solver.restarts: expected an integer >= 0, got '-1'"},
+    {"solver_start_unknown", "solver.start: expected one of random or classical, got 'grid'"},
+    {"solver_stall_change_too_large", "solver.stall_change: expected a number in (0, 0.01], got 0.5"},
+    {"swing_lift_below_clearance",
+     "swing.lift: expected a height above the clearance (metres), got 0.25"},
+    {"swing_lift_window_inverted",
+     "swing.lift_window: expected [from, to] with 0 <= from <= to <= 1 (normalised time), got "
+     "[0.7, 0.3]"},
     {"seed_negative", "seed: expected a non-negative integer, got '-1'"},
     {"top_level_list", "(document): expected a mapping (the problem's keys), got [model, cost]"},
     {"syntax_error", "(document): expected valid YAML, got "},

@@ -1,0 +1,112 @@
+#include "runtime/planner/step_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "runtime/bound/trajectory_report.hpp"
+
+namespace safemotion::planner {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+/// Keeps the smaller (or, with LARGEST, the larger) value and its s.
+void keep(std::optional<StepFigures::At>& slot, double value, double s, bool largest) {
+  if (!slot || (largest ? value > slot->value : value < slot->value))
+    slot = StepFigures::At{value, s};
+}
+
+std::string format(const char* spec, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec, v);
+  return buf;
+}
+
+Json at_json(const StepFigures::At& a) { return {{"value", a.value}, {"s", a.s}}; }
+
+}  // namespace
+
+StepFigures step_figures(const Model& model, const KernelSet& kernels, const Trajectory& trajectory,
+                         const std::vector<Constraint>& constraints, int samples) {
+  StepFigures f;
+  f.weight = model.total_mass() * model.gravity;
+  const int n = kernels.joints;
+  const OutputLayout& l = kernels.layout;
+  const int fx = signal_output(n, l.base_wrench), fy = fx + 1, fz = fx + 2;
+  const bool planar = l.zmp_count < 2;
+  bool contact = false, friction = false;
+  std::vector<const Constraint*> corners, lifts;
+  for (const Constraint& c : constraints) {
+    contact = contact || c.name == "normal_force_min";
+    friction = friction || starts_with(c.name, "friction_");
+    if (starts_with(c.name, "swing_clearance[")) corners.push_back(&c);
+    if (starts_with(c.name, "swing_lift[")) lifts.push_back(&c);
+  }
+  TrajectorySample x;
+  std::vector<double> v;
+  const int count = std::max(samples, 2);
+  for (int i = 0; i < count; ++i) {
+    const double s = split_point(0.0, 1.0, i, count - 1);
+    point_signals(kernels, trajectory, s, x, v);
+    if (contact) keep(f.min_normal_force, v[fz], s, false);
+    if (friction) {
+      const double t = planar ? std::fabs(v[fx]) : std::max(std::fabs(v[fx]), std::fabs(v[fy]));
+      keep(f.max_friction_ratio, t / v[fz], s, true);
+    }
+    if (corners.empty()) continue;
+    double lowest = INFINITY;
+    for (const Constraint* c : corners) lowest = std::min(lowest, -evaluate_affine(c->g, v));
+    keep(f.lowest_corner, lowest, s, false);
+    keep(f.highest_lift, lowest, s, true);
+  }
+  if (!lifts.empty()) {
+    const double s = *lifts.front()->at;
+    point_signals(kernels, trajectory, s, x, v);
+    double lowest = INFINITY;
+    for (const Constraint* c : lifts) lowest = std::min(lowest, -evaluate_affine(c->g, v));
+    f.lift_at_instant = StepFigures::At{lowest, s};
+  }
+  return f;
+}
+
+Json step_figures_json(const StepFigures& f) {
+  Json j = Json::object();
+  if (f.min_normal_force) {
+    j["min_normal_force"] = at_json(*f.min_normal_force);
+    j["weight"] = f.weight;
+  }
+  if (f.max_friction_ratio) j["max_friction_ratio"] = at_json(*f.max_friction_ratio);
+  if (f.lowest_corner) j["lowest_swing_corner"] = at_json(*f.lowest_corner);
+  if (f.highest_lift) j["highest_lift"] = at_json(*f.highest_lift);
+  if (f.lift_at_instant) j["lift_at_instant"] = at_json(*f.lift_at_instant);
+  return j;
+}
+
+std::string step_figures_lines(const StepFigures& f, double duration) {
+  const auto when = [&](const StepFigures::At& a) {
+    return " at s = " + format("%.3f", a.s) + " (t = " + format("%.4g", a.s * duration) + " s)";
+  };
+  std::string out;
+  if (f.min_normal_force) {
+    out += "  contact     normal force >= " + format("%.4g", f.min_normal_force->value) + " N (" +
+           format("%.1f", 100.0 * f.min_normal_force->value / f.weight) + " % of the weight)" +
+           when(*f.min_normal_force) + "\n";
+    if (f.max_friction_ratio)
+      out += "              friction ratio |f_t| / f_z <= " +
+             format("%.4f", f.max_friction_ratio->value) + when(*f.max_friction_ratio) + "\n";
+  }
+  if (f.lowest_corner) {
+    out += "  swing sole  lowest corner " + format("%.4g", f.lowest_corner->value) + " m" +
+           when(*f.lowest_corner) + "; lifted up to " + format("%.4f", f.highest_lift->value) +
+           " m" + when(*f.highest_lift) + "\n";
+    if (f.lift_at_instant)
+      out += "              every corner >= " + format("%.4f", f.lift_at_instant->value) +
+             " m at the lift instant s = " + format("%.3f", f.lift_at_instant->s) + "\n";
+  }
+  return out;
+}
+
+}  // namespace safemotion::planner

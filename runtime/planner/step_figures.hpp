@@ -1,0 +1,43 @@
+// What a person wants to know about a planned step, sampled densely (information, not part of
+// any verdict: the certificate and `safeplan verify` decide safety): the smallest normal force
+// at the stance sole (and its share of the robot's weight), the largest friction ratio
+// |f_t| / f_z, the lowest swing-sole corner over the whole motion, and how high the lowest
+// corner gets (its highest point, and its height at the lift instant when a lift is asked).
+// Sampled at the same N points as the dense check (ends included).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frontend/model.hpp"
+#include "runtime/bound/constraints.hpp"
+#include "runtime/kernels/kernel_set.hpp"
+#include "runtime/trajectory/trajectory.hpp"
+
+namespace safemotion::planner {
+
+struct StepFigures {
+  struct At {
+    double value = 0.0, s = 0.0;
+  };
+  std::optional<At> min_normal_force;    // newtons, with contact rows
+  double weight = 0.0;                   // the chain's weight, newtons
+  std::optional<At> max_friction_ratio;  // max |f_t| / f_z (3-D: max of |f_x|, |f_y|), with rows
+  std::optional<At> lowest_corner;       // min over s of the lowest swing-sole corner, metres
+  std::optional<At> highest_lift;        // max over s of the lowest corner's height
+  std::optional<At> lift_at_instant;     // the lowest corner at the lift instant (swing.lift)
+};
+
+/// The figures for TRAJECTORY, from the rows CONSTRAINTS has (contact rows give the force
+/// figures, swing_clearance rows the corner heights, swing_lift rows the lift instant).
+StepFigures step_figures(const Model& model, const KernelSet& kernels, const Trajectory& trajectory,
+                         const std::vector<Constraint>& constraints, int samples);
+
+nlohmann::ordered_json step_figures_json(const StepFigures& f);
+
+/// Summary lines ("  contact ..." and "  swing sole ..."), empty when there is nothing to say.
+std::string step_figures_lines(const StepFigures& f, double duration);
+
+}  // namespace safemotion::planner
