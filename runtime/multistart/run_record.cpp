@@ -111,7 +111,12 @@ RunRecord record_from_plan(const Problem& problem, const planner::PlanResult& re
   r.solver_converged = result.solve.converged;
   if (!result.solve.x.empty()) r.cost = result.solve.cost;
   r.iterations = result.solve.iterations;
+  // A classical start is part of the solve (solver.start: classical).
   r.solve_seconds = result.solve.seconds;
+  if (result.classical_start) {
+    r.iterations += result.classical_start->iterations;
+    r.solve_seconds += result.classical_start->seconds;
+  }
   r.run_seconds = run_seconds;
   r.certified = result.certified;
   if (result.dense) {

@@ -12,8 +12,10 @@
 //   converged         1 when the solver converged (the planner's own verdict, so a status the
 //                     planner adds later needs no change here), else 0
 //   cost              the cost of the solver's last iterate (empty when it returned none)
-//   iterations        Ipopt iterations, over all starts (solver.restarts)
-//   solve_seconds     the solve's wall time; run_seconds adds set-up, certificate, dense check
+//   iterations        Ipopt iterations, over all starts (solver.restarts) and the classical
+//                     start (solver.start: classical)
+//   solve_seconds     the solve's wall time, the classical start included; run_seconds adds
+//                     set-up, certificate, dense check
 //   certified         1 when the certificate over the safe discretisation holds, else 0
 //   worst_violation   dense check (converged runs only, else empty): the largest g - limit over
 //                     every sample and constraint, against the real limits; > 0 is a violation

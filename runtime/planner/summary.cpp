@@ -57,6 +57,12 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
   out << "  problem     " << problem.source << " (" << method_line(problem) << ")\n";
   out << "  solver      " << r.solve.status << ", " << r.solve.iterations << " iterations, "
       << format("%.3f", r.solve.seconds) << " s\n";
+  if (r.classical_start)
+    out << "  start       classical grid of " << problem.discretisation.grid << ": "
+        << r.classical_start->status << ", " << r.classical_start->iterations << " iterations, "
+        << format("%.3f", r.classical_start->seconds) << " s"
+        << (r.classical_start->converged ? "" : " (not used: the safe solve starts from the guess)")
+        << "\n";
   if (!r.document) return out.str();
   const Trajectory& t = r.document->trajectory;
   out << "  duration    " << format("%.6f", t.duration()) << " s\n";
