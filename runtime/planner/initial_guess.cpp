@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "runtime/bound/constraints.hpp"
 #include "runtime/planner/boundary.hpp"
 
 namespace safemotion::planner {
@@ -50,18 +51,47 @@ bool solve_small(std::vector<double> a, std::vector<double>& b) {
   return true;
 }
 
-/// The static residuals of a posture and their derivatives with respect to it.
+/// The centre of the ZMP range along each axis with one: the zmp block's, else the stance sole's
+/// extent.
+std::vector<std::pair<int, double>> zmp_centres(const Problem& problem, int axes) {
+  std::vector<std::pair<int, double>> out;
+  for (int axis = 0; axis < axes; ++axis) {
+    const auto& range = axis == 0 ? problem.zmp_x : problem.zmp_y;
+    if (range) {
+      out.push_back({axis, 0.5 * (range->first + range->second)});
+    } else if (!problem.sole.empty()) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const auto& corner : problem.sole) {
+        const double v = axis == 0 ? corner.first : corner.second;
+        lo = std::fmin(lo, v);
+        hi = std::fmax(hi, v);
+      }
+      out.push_back({axis, 0.5 * (lo + hi)});
+    }
+  }
+  return out;
+}
+
+/// The static residuals of a posture at one end (s = 0 or 1) and their derivatives with respect
+/// to it: that end's pose equalities (a swing sole flat on the ground at that end as z in the
+/// middle of its band, pitch and roll 0), and a centred static ZMP.
 class PostureProjection {
  public:
-  PostureProjection(const PlannerNlp& nlp, const Problem& problem)
+  PostureProjection(const PlannerNlp& nlp, const Problem& problem, double s)
       : k_(nlp.kernels()), spec_(nlp.spec()) {
     for (const PoseEquality& e : spec_.equalities)
-      if (e.s == 0.0) start_.push_back(e);
-    mirrored_ = spec_.cyclic != CyclicMode::None;
-    if (problem.zmp_x) zmp_.push_back({0, 0.5 * (problem.zmp_x->first + problem.zmp_x->second)});
-    if (problem.zmp_y && k_.layout.zmp_count > 1)
-      zmp_.push_back({1, 0.5 * (problem.zmp_y->first + problem.zmp_y->second)});
+      if (e.s == s) start_.push_back(e);
+    if (swing_sole_flat(problem, s == 0.0 ? problem.start : problem.end)) {
+      start_.push_back({"flat.z", s, PoseComponent::Z, problem.swing_clearance + 0.5 * kFlatBand});
+      start_.push_back({"flat.pitch", s, PoseComponent::Pitch, 0.0});
+      if (!spec_.planar_pitch) start_.push_back({"flat.roll", s, PoseComponent::Roll, 0.0});
+    }
+    mirrored_ = s == 0.0 && spec_.cyclic != CyclicMode::None;
+    zmp_ = zmp_centres(problem, k_.layout.zmp_count > 1 ? 2 : 1);
   }
+
+  /// True when there is an end pose to reach.
+  bool has_pose_targets() const { return !start_.empty(); }
 
   int rows() const { return static_cast<int>(start_.size() + zmp_.size()); }
 
@@ -171,7 +201,7 @@ std::vector<double> initial_guess(const PlannerNlp& nlp, const Model& model, con
   const auto [lo, hi] = nlp.spec().duration;
   x[CyclicMap::kDurationIndex] = lo + (hi - lo) * (1.0 + uniform(rng)) / 3.0;
 
-  PostureProjection projection(nlp, problem);
+  PostureProjection projection(nlp, problem, 0.0);
   std::vector<double> posture(static_cast<size_t>(nj));
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     for (int i = 0; i < nj; ++i) {
@@ -186,12 +216,21 @@ std::vector<double> initial_guess(const PlannerNlp& nlp, const Model& model, con
       break;
     }
   }
-  const bool mirrored = map.mode() != CyclicMode::None;
+  // The end posture: the mirror image of the start (a cyclic condition makes it that; without
+  // one, it is projected onto the end's own targets, when there are any and it converges).
+  std::vector<double> end_posture(posture.size());
+  for (size_t i = 0; i < posture.size(); ++i)
+    end_posture[i] = posture[static_cast<size_t>(map.mirror()[i])];
+  if (map.mode() == CyclicMode::None) {
+    PostureProjection end(nlp, problem, 1.0);
+    std::vector<double> c = end_posture;
+    if (!end.has_pose_targets() || !end.project(c) || !within_limits(model, c)) c = posture;
+    end_posture = c;
+  }
   for (int k = 1; k < nlp.num_variables(); ++k) {
     const auto [i, j] = map.free_point(k);
     const double start = posture[static_cast<size_t>(i)];
-    const double end =
-        mirrored ? posture[static_cast<size_t>(map.mirror()[static_cast<size_t>(i)])] : start;
+    const double end = end_posture[static_cast<size_t>(i)];
     const double blend = start + (end - start) * j / (n - 1);
     const double noise = j == 0 ? 0.0 : kNoise * (2.0 * uniform(rng) - 1.0);
     x[static_cast<size_t>(k)] = blend + noise;

@@ -7,18 +7,22 @@
 //      of joint i's position range (U[-0.5, 0.5] rad without limits), joint by joint; it is
 //      projected by damped minimum-norm Gauss-Newton onto
 //        - the start-pose equalities (so the initial posture is exactly where the swing foot
-//          must start), and
-//        - a centred static ZMP: zmp(c) + zmp(mirror(c)) = 2 * centre of the ZMP range, per
-//          axis with a range (under mirror and periodic the end posture is mirror(c), so the start
-//          and end quasi-static ZMPs straddle the centre);
+//          must start; a swing sole flat on the ground at the start counts as z in the middle
+//          of its band, pitch and roll 0), and
+//        - a centred static ZMP: zmp(c) + zmp(mirror(c)) = 2 * centre of the ZMP range (the zmp
+//          block's, else the stance sole's extent), per axis with one (under mirror and
+//          periodic the end posture is mirror(c), so the start and end quasi-static ZMPs
+//          straddle the centre; without a cyclic condition zmp(c) = centre);
 //      the first attempt whose projection converges inside the joint limits is taken; if none
 //      does, the last attempt's random posture is used unprojected;
 //   3. noise: every free control point after the first of each joint, joint by joint in X
 //      order, gets U[-0.05, 0.05] rad.
-// Free control points: P[i][j] = c_i + (j / (n - 1)) (c_mirror(i) - c_i) + noise, a blend from
-// the start posture to the mirrored end posture (P[i][0] = c_i exactly; under the mirror and
-// periodic conditions P[i][n-1] = c_mirror(i) by construction); the fixed ones follow from the
-// cyclic map (rest: P[i][1] = c_i, ...). Without a cyclic condition the blend is flat.
+// Free control points: P[i][j] = c_i + (j / (n - 1)) (e_i - c_i) + noise, a blend from the start
+// posture c to the end posture e (P[i][0] = c_i exactly; under the mirror and periodic
+// conditions e = mirror(c) and P[i][n-1] = e_i by construction); the fixed ones follow from the
+// cyclic map (rest: P[i][1] = c_i, ...). Without a cyclic condition e is mirror(c) projected
+// the same way onto the end's pose targets and a centred static ZMP (no random numbers drawn),
+// or c when there are none or the projection fails.
 #pragma once
 
 #include <cstdint>
