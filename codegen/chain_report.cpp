@@ -6,6 +6,7 @@
 
 #include "codegen/interpreter.hpp"
 #include "codegen/text_escape.hpp"
+#include "frontend/mirror_pairs.hpp"
 
 namespace safemotion {
 namespace {
@@ -73,6 +74,20 @@ std::string chain_summary(const Model& m) {
              (l.on_chain ? ", on the chain" : "") +
              (l.out_of_range ? ", outside its range: --allow-out-of-range-locks" : "") + ")\n";
   }
+  std::vector<std::string> names;
+  for (const ChainJoint& j : m.joints) names.push_back(j.name);
+  const MirrorPairing pairs = pair_mirror_joints(names);
+  out += "\nmirror pairs for cyclic steps (by name; a problem file's mirror: map overrides):\n";
+  std::string itself;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const size_t k = static_cast<size_t>(pairs.partner[i]);
+    if (k == i)
+      itself += (itself.empty() ? "" : ", ") + shown(names[i]) +
+                (pairs.how[i] == "unpaired" ? " (sided, no partner)" : "");
+    else if (k > i)
+      out += "  " + shown(names[i]) + " <-> " + shown(names[k]) + "\n";
+  }
+  if (!itself.empty()) out += "  itself: " + itself + "\n";
   out += "\nbodies (links lumped, fixed joints merged: " + std::to_string(m.merged_fixed.size()) +
          "):\n";
   for (size_t b = 0; b < m.bodies.size(); ++b) {
@@ -85,6 +100,23 @@ std::string chain_summary(const Model& m) {
   }
   return out;
 }
+
+namespace {
+
+/// Each joint's mirror partner by name, and how it was found (central, name, unpaired).
+nlohmann::json mirror_json(const Model& m) {
+  std::vector<std::string> names;
+  for (const ChainJoint& j : m.joints) names.push_back(j.name);
+  const MirrorPairing pairs = pair_mirror_joints(names);
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t i = 0; i < names.size(); ++i)
+    out.push_back({{"joint", names[i]},
+                   {"partner", names[static_cast<size_t>(pairs.partner[i])]},
+                   {"how", pairs.how[i]}});
+  return out;
+}
+
+}  // namespace
 
 nlohmann::json chain_json(const Model& m) {
   nlohmann::json joints = nlohmann::json::array();
@@ -124,6 +156,7 @@ nlohmann::json chain_json(const Model& m) {
           {"total_mass", m.total_mass()},
           {"joints", joints},
           {"locked", locked},
+          {"mirror", mirror_json(m)},
           {"merged_fixed", m.merged_fixed},
           {"bodies", bodies}};
 }

@@ -4,6 +4,7 @@ add_library(safemotion_frontend
   urdf_validation.cpp
   chain_builder.cpp
   model.cpp
+  mirror_pairs.cpp
 )
 target_include_directories(safemotion_frontend PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(safemotion_frontend PUBLIC urdfdom::urdfdom_model console_bridge::console_bridge)

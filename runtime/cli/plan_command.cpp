@@ -23,8 +23,9 @@ Command add_plan_command(CLI::App& app) {
   cmd->add_flag("--verbose", f->verbose, "Ipopt's iteration log");
   return {cmd, [f] {
             const Problem p = f->problem.read();
-            const ModelWithKernels mk =
-                load_model_with_kernels(p.model, ".", p.source, shipped_kernels());
+            Model chain = load_chain_model(p.model, ".", p.source);
+            planner::problem_mirror_pairing(p, chain);  // refused before kernels are compiled
+            const ModelWithKernels mk = with_kernels(std::move(chain), p.source, shipped_kernels());
             planner::PlanOptions options;
             options.verbose = f->verbose;
             const planner::PlanResult r = planner::plan(p, mk, options);

@@ -215,18 +215,38 @@ double pose_residual(PoseComponent c, double value, double target) {
   return is_angle(c) ? std::remainder(d, 2.0 * kPi) : d;
 }
 
-bool chain_is_mirror_symmetric(const Model& model, const KernelSet& k, double* deviation) {
-  const std::vector<int> mirror = mirror_permutation(joint_names(model));
-  double worst = 0.0;
+MirrorPairing problem_mirror_pairing(const Problem& problem, const Model& model) {
+  MirrorPairing p;
+  try {
+    p = pair_mirror_joints(joint_names(model), problem.mirror);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(describe(problem.source, "mirror", "pairs of joints of the chain", e.what()));
+  }
+  if (problem.cyclic != CyclicMode::None && !p.unpaired.empty()) {
+    std::string list;
+    for (const std::string& u : p.unpaired) list += (list.empty() ? "" : ", ") + u;
+    throw UserError(describe(problem.source, "trajectory.cyclic",
+                             "a partner on the chain for every sided joint of a " +
+                                 std::string(cyclic_name(problem.cyclic)) + " step",
+                             list + ": it would mirror itself",
+                             "pair them in a mirror: {JOINT: JOINT} block, or plan cyclic: none"));
+  }
+  return p;
+}
+
+MirrorDeviation mirror_deviation(const Model& model, const KernelSet& k,
+                                 const std::vector<int>& partner) {
+  MirrorDeviation d;
   for (const std::vector<double>& q : sample_postures(model, 4)) {
     std::vector<double> mq(q.size());
-    for (size_t i = 0; i < q.size(); ++i) mq[i] = q[static_cast<size_t>(mirror[i])];
+    for (size_t i = 0; i < q.size(); ++i) mq[i] = q[static_cast<size_t>(partner[i])];
     const Pose expect = mirrored_inverse(pose_at(k, q)), got = pose_at(k, mq);
-    for (int i = 0; i < 3; ++i) worst = std::fmax(worst, std::fabs(expect.p[i] - got.p[i]));
-    for (int i = 0; i < 9; ++i) worst = std::fmax(worst, std::fabs(expect.r[i] - got.r[i]));
+    for (int i = 0; i < 3; ++i)
+      d.position = std::fmax(d.position, std::fabs(expect.p[i] - got.p[i]));
+    for (int i = 0; i < 9; ++i)
+      d.rotation = std::fmax(d.rotation, std::fabs(expect.r[i] - got.r[i]));
   }
-  if (deviation) *deviation = worst;
-  return worst <= kSymmetryTolerance;
+  return d;
 }
 
 bool swing_sole_flat(const Problem& problem, const PoseTarget& target) {
@@ -292,14 +312,26 @@ BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, c
     bool complete = true;
     for (PoseComponent c : kAll)
       if ((!planar || in_plane(c)) && !target_of(problem.start, c)) complete = false;
-    const std::vector<int> mirror = mirror_permutation(joint_names(model));
+    const std::vector<int> mirror = problem_mirror_pairing(problem, model).partner;
     bool identity = true;
     for (size_t i = 0; i < mirror.size(); ++i) identity = identity && mirror[i] == int(i);
-    double deviation = 0.0;
-    const bool symmetric = identity || chain_is_mirror_symmetric(model, k, &deviation);
-    if (!symmetric)
-      out.notes.push_back("end pose kept: the chain is not mirror-symmetric (deviation " +
-                          number(deviation) + ")");
+    const MirrorDeviation d = identity ? MirrorDeviation{} : mirror_deviation(model, k, mirror);
+    const auto [position_tol, angle_tol] = problem.mirror_tolerance;
+    const bool symmetric = d.position <= position_tol && d.rotation <= angle_tol;
+    const std::string deviation = number(d.position) + " m and " + number(d.rotation) + " rad";
+    if (!symmetric && !candidates[1].empty())
+      throw UserError(describe(
+          problem.source, "mirror_tolerance",
+          "legs that mirror each other to within " + number(position_tol) + " m and " +
+              number(angle_tol) + " rad, for end targets under the " + cyclic_name(problem.cyclic) +
+              " condition",
+          "legs that differ by " + deviation,
+          "the mirrored end posture cannot reach the end targets: raise mirror_tolerance, drop "
+          "the end targets, or plan cyclic: none"));
+    if (!symmetric) out.notes.push_back("the chain is not mirror-symmetric (" + deviation + ")");
+    if (symmetric && d.position + d.rotation > kSymmetryTolerance)
+      out.notes.push_back("the legs mirror each other to within " + deviation +
+                          ": the end pose follows from the start pose to that accuracy");
     if (complete && symmetric) {
       const PoseTarget& s = problem.start;
       Pose t0;

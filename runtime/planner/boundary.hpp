@@ -13,15 +13,19 @@
 //    against that constant (UserError if it differs) and dropped;
 //  - with CyclicMode::Mirror or Periodic the final posture is the initial one with the legs
 //    swapped. When the chain is left-right symmetric (checked numerically: pose(mirror(q)) =
-//    M pose(q)^-1 M for sample postures, M the reflection y -> -y), the final tip pose is
-//    M T0^-1 M for the initial tip pose T0; an end component that equals that image of a fully
+//    M pose(q)^-1 M for sample postures, M the reflection y -> -y, to within the problem's
+//    mirror_tolerance), the final tip pose is M T0^-1 M for the initial tip pose T0 (to within
+//    the deviation, which a note states); an end component that equals that image of a fully
 //    specified start pose is implied and dropped (otherwise its Jacobian row would repeat a start
-//    row's information).
+//    row's information, or, on legs that differ slightly, contradict it). Beyond the tolerance,
+//    end targets under a mirror condition are refused (UserError): the mirrored end posture
+//    cannot reach them.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "frontend/mirror_pairs.hpp"
 #include "frontend/model.hpp"
 #include "runtime/kernels/kernel_set.hpp"
 #include "runtime/problem/problem.hpp"
@@ -69,8 +73,19 @@ bool swing_sole_flat(const Problem& problem, const PoseTarget& target);
 /// old one started above it: only an exact 0 works, which no solver reaches).
 BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, const KernelSet& k);
 
-/// True when the chain is left-right symmetric under the mirror permutation of its joints (see
-/// the header comment); the largest deviation found goes to *deviation when not null.
-bool chain_is_mirror_symmetric(const Model& model, const KernelSet& k, double* deviation);
+/// The mirror pairing of the chain's joints for PROBLEM: its explicit `mirror` map, the others by
+/// name (frontend/mirror_pairs.hpp). Throws UserError (naming problem.source) for a map that
+/// names a joint off the chain or pairs one twice, and, with cyclic mirror or periodic, for a
+/// sided joint whose partner is not on the chain (it would mirror itself, silently).
+MirrorPairing problem_mirror_pairing(const Problem& problem, const Model& model);
+
+/// How far the chain is from a mirror image of itself under PARTNER (see the header comment):
+/// the largest position (metres) and rotation-matrix entry (about radians) deviation of
+/// pose(mirror(q)) from M pose(q)^-1 M over sample postures.
+struct MirrorDeviation {
+  double position = 0.0, rotation = 0.0;
+};
+MirrorDeviation mirror_deviation(const Model& model, const KernelSet& k,
+                                 const std::vector<int>& partner);
 
 }  // namespace safemotion::planner

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "frontend/errors.hpp"
@@ -35,6 +36,28 @@ CyclicMode cyclic_mode(const Json& problem, const std::string& source) {
       describe(source, "problem.cyclic", "one of mirror, periodic or none", it->dump()));
 }
 
+/// The mirror partners the file's "problem" block states (its explicit pairs, the others by
+/// name).
+std::vector<int> file_mirror_permutation(const std::vector<std::string>& joints,
+                                         const Json& problem, const std::string& source) {
+  std::map<std::string, std::string> pairs;
+  if (problem.contains("mirror")) {
+    const Json& m = problem["mirror"];
+    if (!m.is_object())
+      throw UserError(describe(source, "problem.mirror", "an object {JOINT: JOINT}", m.dump()));
+    for (const auto& [a, b] : m.items()) {
+      if (!b.is_string())
+        throw UserError(describe(source, "problem.mirror." + a, "a joint name", b.dump()));
+      pairs[a] = b.get<std::string>();
+    }
+  }
+  try {
+    return mirror_permutation(joints, pairs);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(describe(source, "problem.mirror", "pairs of the file's joints", e.what()));
+  }
+}
+
 }  // namespace
 
 double end_derivative(const Trajectory& trajectory, int joint, int order, bool at_end) {
@@ -66,7 +89,7 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
   const bool rest_acceleration = flag(problem, "rest_acceleration", source);
 
   const Trajectory& t = doc.trajectory;
-  const std::vector<int> mirror = mirror_permutation(doc.model.joints);
+  const std::vector<int> mirror = file_mirror_permutation(doc.model.joints, problem, source);
   const double T = t.duration();
   const int n = t.basis().num_control_points();
   double position = 0.0, velocity = 0.0, still = 0.0, acceleration = 0.0;

@@ -192,6 +192,9 @@ std::string constraint_set_hash(const std::vector<Constraint>& constraints, cons
   for (const char* key : {"cyclic", "rest", "rest_acceleration"})
     text << key << ' '
          << (problem.is_object() && problem.contains(key) ? problem[key].dump() : "none") << '\n';
+  // Only when given, so that the hashes of files without a mirror map stay what they were.
+  if (problem.is_object() && problem.contains("mirror"))
+    text << "mirror " << problem["mirror"].dump() << '\n';
   return codegen::hash_text(text.str());
 }
 
@@ -225,9 +228,7 @@ NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Co
   spec.control_points = problem.control_points;
   spec.cyclic = problem.cyclic;
   spec.rest_order = problem.rest_order;
-  std::vector<std::string> names;
-  for (const ChainJoint& j : model.joints) names.push_back(j.name);
-  spec.mirror = mirror_permutation(names);
+  spec.mirror = problem_mirror_pairing(problem, model).partner;
   spec.duration = problem.duration;
   spec.control_point_bounds = control_point_bounds(model);
   spec.constraints = std::move(planning);
@@ -282,6 +283,7 @@ Json problem_json(const Problem& p, const Model& model) {
   j["rest_acceleration"] = p.rest_order >= 2;
   j["degree"] = p.degree;
   j["control_points"] = p.control_points;
+  if (!p.mirror.empty()) j["mirror"] = p.mirror;
   return j;
 }
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "frontend/mirror_pairs.hpp"
+
 namespace safemotion::planner {
 namespace {
 
@@ -50,6 +52,22 @@ std::string dense_line(const PlanResult& r, double duration) {
          " (t = " + format("%.4g", it.at * duration) + " s)";
 }
 
+/// The joint pairs of a mirrored or periodic step, on one line.
+std::string mirror_line(const Problem& problem, const TrajectoryDocument& doc) {
+  const std::vector<std::string>& joints = doc.model.joints;
+  const MirrorPairing p = pair_mirror_joints(joints, problem.mirror);
+  std::string line, itself;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const size_t j = static_cast<size_t>(p.partner[i]);
+    if (j == i) itself += (itself.empty() ? "" : ", ") + joints[i];
+    if (j <= i) continue;
+    line += (line.empty() ? "" : ", ") + joints[i] + " <-> " + joints[j] +
+            (p.how[i] == "map" ? " (map)" : "");
+  }
+  if (!itself.empty()) line += (line.empty() ? "" : "; ") + std::string("itself: ") + itself;
+  return line;
+}
+
 }  // namespace
 
 std::string plan_summary(const Problem& problem, const PlanResult& r) {
@@ -64,6 +82,8 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
         << (r.classical_start->converged ? "" : " (not used: the safe solve starts from the guess)")
         << "\n";
   if (!r.document) return out.str();
+  if (problem.cyclic != CyclicMode::None)
+    out << "  mirror      " << mirror_line(problem, *r.document) << "\n";
   const Trajectory& t = r.document->trajectory;
   out << "  duration    " << format("%.6f", t.duration()) << " s\n";
   out << "  cost        " << format("%.6g", r.solve.cost)

@@ -98,6 +98,12 @@ struct Problem {
   Discretisation discretisation;
   SolverSettings solver;
   std::uint64_t seed = 1;  // random initial guess
+  /// mirror: explicit left/right joint pairs (each pair once); the others pair by name
+  /// (frontend/mirror_pairs.hpp).
+  std::map<std::string, std::string> mirror;
+  /// mirror_tolerance: how far (metres, radians) the chain may be from an exact mirror image of
+  /// itself for a mirrored or periodic step's end pose to follow from its start pose.
+  std::pair<double, double> mirror_tolerance{1e-3, 1e-3};
 };
 
 }  // namespace safemotion

@@ -610,15 +610,30 @@ void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
   }
 }
 
+/// mirror: {JOINT: JOINT, ...}: explicit left/right pairs, each pair given once (either way).
+void parse_mirror(const Reader& r, const Value& v, Problem& p) {
+  const Block b(r, v, {}, "a mapping from a joint to the joint that mirrors it");
+  for (std::size_t i = 0; i < b.entries().size(); ++i) {
+    const std::string& a = b.name(i);
+    const std::string other = r.text(b.entries()[i], "a joint name");
+    if (other == a) r.fail(b.entries()[i], "a joint other than " + a, "'" + other + "'");
+    for (const auto& [x, y] : p.mirror)
+      if (x == other || y == other || y == a)
+        r.fail(b.entries()[i], "each joint in one pair only", "'" + other + "' paired again");
+    p.mirror[a] = other;
+  }
+}
+
 }  // namespace
 
 Problem parse_problem(const YAML::Node& doc, const std::string& source,
                       const std::string& base_dir) {
   const Reader r(source);
-  const Block top(r, Value{doc, doc.Mark(), kDocument},
-                  {"model", "trajectory", "boundary", "duration", "limits", "zmp", "contact",
-                   "swing", "clearance", "cost", "discretisation", "solver", "seed"},
-                  "a mapping (the problem's keys)");
+  const Block top(
+      r, Value{doc, doc.Mark(), kDocument},
+      {"model", "trajectory", "boundary", "duration", "limits", "zmp", "contact", "swing",
+       "clearance", "cost", "discretisation", "solver", "seed", "mirror", "mirror_tolerance"},
+      "a mapping (the problem's keys)");
   Problem p;
   p.source = source;
   p.model = parse_model(r, top.require("model", "a mapping with urdf, root and tip"), base_dir);
@@ -641,6 +656,10 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   if (const Value* v = top.find("discretisation")) parse_discretisation(r, *v, p.discretisation);
   if (const Value* v = top.find("solver")) parse_solver(r, *v, p.solver);
   if (const Value* v = top.find("seed")) p.seed = r.unsigned_integer(*v, "a non-negative integer");
+  if (const Value* v = top.find("mirror")) parse_mirror(r, *v, p);
+  if (const Value* v = top.find("mirror_tolerance"))
+    p.mirror_tolerance = r.range(*v, "[metres, radians], both >= 0",
+                                 [](double m, double a) { return m >= 0.0 && a >= 0.0; });
   return p;
 }
 

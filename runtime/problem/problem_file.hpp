@@ -43,6 +43,11 @@
 //                                               classical one (from the random guess) ends;
 //                                               stall_*: the stall rule (ipopt_solver.hpp)
 //   seed:           NON-NEGATIVE INTEGER
+//   mirror:         { JOINT: JOINT, ... }      explicit left/right pairs for cyclic mirror and
+//                                               periodic; other joints pair by name
+//                                               (frontend/mirror_pairs.hpp)
+//   mirror_tolerance: [METRES, RADIANS]         the legs may differ from exact mirror images by
+//                                               this much (default [0.001, 0.001])
 //
 // Only `model` is required; every other key and sub-key is optional and defaults to the field's
 // initialiser in Problem (runtime/problem/problem.hpp). Everything is validated: an unknown key

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "frontend/mirror_pairs.hpp"
+
 namespace safemotion {
 
 Trajectory::Trajectory(BSpline basis, double duration,
@@ -82,23 +84,9 @@ void Trajectory::sample_with_derivatives(double s, TrajectorySample& out,
   }
 }
 
-std::vector<int> mirror_permutation(const std::vector<std::string>& joints) {
-  std::map<std::string, int> index;
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    if (!index.emplace(joints[i], static_cast<int>(i)).second) {
-      throw std::invalid_argument("mirror: duplicate joint name '" + joints[i] + "'");
-    }
-  }
-  std::vector<int> mirror(joints.size());
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    mirror[i] = static_cast<int>(i);
-    const std::string& name = joints[i];
-    if (name.size() < 2 || name[1] != '_' || (name[0] != 'l' && name[0] != 'r')) continue;
-    const std::string partner = std::string(name[0] == 'l' ? "r" : "l") + name.substr(1);
-    const auto it = index.find(partner);
-    if (it != index.end()) mirror[i] = it->second;
-  }
-  return mirror;
+std::vector<int> mirror_permutation(const std::vector<std::string>& joints,
+                                    const std::map<std::string, std::string>& explicit_pairs) {
+  return pair_mirror_joints(joints, explicit_pairs).partner;
 }
 
 const char* cyclic_name(CyclicMode mode) {

@@ -4,6 +4,7 @@
 // and rest conditions as a map from the planner's free parameters X to the control points.
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,10 +62,11 @@ class Trajectory {
   std::vector<std::vector<double>> ctrl_;
 };
 
-/// The joint that mirrors each joint: the name with its "l_" prefix replaced by "r_" or the
-/// reverse; a joint whose partner is not in the list (or which has neither prefix) maps to
-/// itself. Throws std::invalid_argument on duplicate names.
-std::vector<int> mirror_permutation(const std::vector<std::string>& joints);
+/// The joint that mirrors each joint (frontend/mirror_pairs.hpp): by EXPLICIT pairs, the others
+/// by name; a joint with no partner in the list maps to itself. Throws std::invalid_argument on
+/// duplicate names or a bad explicit pair.
+std::vector<int> mirror_permutation(const std::vector<std::string>& joints,
+                                    const std::map<std::string, std::string>& explicit_pairs = {});
 
 enum class CyclicMode {
   None,      // no end condition between the start and the end

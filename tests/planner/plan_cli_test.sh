@@ -73,5 +73,17 @@ expect impossible 1 "no trajectory" "nothing written" -- \
 [ "$(cat "$work/d.json")" = precious ] || fail "impossible: the existing output was overwritten"
 [ -z "$(find "$work" -name 'd.json?*')" ] || fail "impossible: a temporary file was left behind"
 
+# A mirrored step on a chain whose sided joints have no partner on it (the left leg only, up to
+# the pelvis): they would mirror themselves, silently: exit 2, naming them.
+sed -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" -e "s|tip: r_sole|tip: pelvis|" \
+  "$src/models/hoap3/step5cm.yaml" >"$work/unpaired.yaml"
+expect unpaired 2 "trajectory.cyclic" "l_knee (no r_knee)" "mirror: {JOINT: JOINT}" -- \
+  plan "$work/unpaired.yaml" -o "$work/f.json"
+[ -e "$work/f.json" ] && fail "unpaired: an output file was written"
+
+# An explicit mirror map that names a joint off the chain.
+{ cat "$work/unpaired.yaml"; echo "mirror: {l_knee: r_elbow}"; } >"$work/bad_map.yaml"
+expect bad_map 2 "mirror" "r_elbow" -- plan "$work/bad_map.yaml" -o "$work/g.json"
+
 [ "$failures" -eq 0 ] && echo "plan_cli_test: all cases pass"
 [ "$failures" -eq 0 ]

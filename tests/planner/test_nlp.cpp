@@ -383,9 +383,10 @@ TEST(Nlp, KeptEndEqualitiesWouldBeRankDeficient) {
 
 TEST(Boundary, ChainIsMirrorSymmetric) {
   auto b = build(step_problem(MethodKind::Classical, CostKind::Time));
-  double deviation = 1.0;
-  EXPECT_TRUE(chain_is_mirror_symmetric(b->model, *b->mk.kernels, &deviation));
-  EXPECT_LT(deviation, 1e-12);
+  const MirrorDeviation d = mirror_deviation(b->model, *b->mk.kernels,
+                                             problem_mirror_pairing(b->problem, b->model).partner);
+  EXPECT_LT(d.position, 1e-12);
+  EXPECT_LT(d.rotation, 1e-12);
   EXPECT_TRUE(b->boundary.planar);
 }
 

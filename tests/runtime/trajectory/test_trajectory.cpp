@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "frontend/mirror_pairs.hpp"
 #include "runtime/trajectory/trajectory.hpp"
 #include "tests/runtime/trajectory/spline_oracle.hpp"
 
@@ -88,12 +89,35 @@ TEST(Trajectory, SampleAndDerivativesMatchFiniteDifferences) {
   }
 }
 
+TEST(Cyclic, MirrorPairingSaysWhichJointsHaveNoPartner) {
+  const MirrorPairing p = pair_mirror_joints({"left_knee", "waist", "l_ankle", "r_ankle"});
+  EXPECT_EQ(p.partner, (std::vector<int>{0, 1, 3, 2}));
+  EXPECT_EQ(p.how, (std::vector<std::string>{"unpaired", "central", "name", "name"}));
+  EXPECT_EQ(p.unpaired, (std::vector<std::string>{"left_knee (no right_knee)"}));
+  EXPECT_EQ(mirrored_name("LEFT_HIP"), "RIGHT_HIP");
+  EXPECT_EQ(mirrored_name("waist"), std::nullopt);
+  EXPECT_EQ(mirrored_name("Lhip"), std::nullopt);  // L + lower case: not a side marker
+}
+
 TEST(Cyclic, MirrorPermutation) {
   EXPECT_EQ(mirror_permutation(kHoap3Sagittal), (std::vector<int>{5, 4, 3, 2, 1, 0}));
   // No partner, or no prefix: the joint maps to itself.
   EXPECT_EQ(mirror_permutation({"l_knee", "waist", "r_knee", "l_elbow", "left_x"}),
             (std::vector<int>{2, 1, 0, 3, 4}));
   EXPECT_THROW(mirror_permutation({"a", "a"}), std::invalid_argument);
+  // The conventions of real robots (Unitree H1 and G1, TALOS, NAO-style), and an explicit map.
+  EXPECT_EQ(mirror_permutation({"left_hip_pitch_joint", "right_hip_pitch_joint", "torso_joint"}),
+            (std::vector<int>{1, 0, 2}));
+  EXPECT_EQ(mirror_permutation({"leg_left_4_joint", "leg_right_4_joint"}),
+            (std::vector<int>{1, 0}));
+  EXPECT_EQ(mirror_permutation({"knee_r", "knee_l", "hip_L_pitch", "hip_R_pitch"}),
+            (std::vector<int>{1, 0, 3, 2}));
+  EXPECT_EQ(mirror_permutation({"RKneePitch", "LKneePitch", "LeftAnkle", "RightAnkle"}),
+            (std::vector<int>{1, 0, 3, 2}));
+  EXPECT_EQ(mirror_permutation({"a_joint", "b_joint", "l_knee"}, {{"b_joint", "a_joint"}}),
+            (std::vector<int>{1, 0, 2}));
+  EXPECT_THROW(mirror_permutation({"a", "b"}, {{"a", "c"}}), std::invalid_argument);
+  EXPECT_THROW(mirror_permutation({"a", "b"}, {{"a", "a"}}), std::invalid_argument);
   EXPECT_THROW(CyclicMap(CyclicMode::Mirror, {1, 1}, 4), std::invalid_argument);
   EXPECT_THROW(CyclicMap(CyclicMode::Mirror, {0, 1}, 1), std::invalid_argument);
 }
