@@ -85,5 +85,22 @@ expect unpaired 2 "trajectory.cyclic" "l_knee (no r_knee)" "mirror: {JOINT: JOIN
 { cat "$work/unpaired.yaml"; echo "mirror: {l_knee: r_elbow}"; } >"$work/bad_map.yaml"
 expect bad_map 2 "mirror" "r_elbow" -- plan "$work/bad_map.yaml" -o "$work/g.json"
 
+# Legs that are not exact mirrors (the right shank 0.2 mm, then 5 mm longer, as real robots'
+# legs differ): within mirror_tolerance (1 mm) the mirrored step plans; beyond it, exit 2.
+for mm in 0.2 5; do
+  shank=$(awk "BEGIN { printf \"%.4f\", -0.105 - $mm / 1000 }")
+  awk -v z="$shank" '/<joint name="r_knee"/ { knee = 1 }
+    knee && /<origin/ { sub(/xyz="0 0 -0.105"/, "xyz=\"0 0 " z "\""); knee = 0 } { print }' \
+    "$src/models/hoap3/hoap3.urdf" >"$work/legs_$mm.urdf"
+  sed -e "s|urdf: hoap3.urdf|urdf: $work/legs_$mm.urdf|" \
+    "$src/models/hoap3/step5cm.yaml" >"$work/legs_$mm.yaml"
+done
+expect legs_within_tolerance 0 -- plan "$work/legs_0.2.yaml" -o "$work/h.json"
+grep -q "the legs mirror each other to within 0.0003" "$work/h.json" ||
+  fail "legs_within_tolerance: no note of the deviation in the trajectory file"
+expect legs_beyond_tolerance 2 "mirror_tolerance" "legs that differ by 0.009" -- \
+  plan "$work/legs_5.yaml" -o "$work/i.json"
+[ -e "$work/i.json" ] && fail "legs_beyond_tolerance: an output file was written"
+
 [ "$failures" -eq 0 ] && echo "plan_cli_test: all cases pass"
 [ "$failures" -eq 0 ]
