@@ -1,5 +1,6 @@
 #include "codegen/chain_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -44,9 +45,15 @@ std::string chain_summary(const Model& m) {
          (m.planar ? " (sagittal: every axis along the root y axis)" : "") + "\n";
   out += format("total mass %.4f kg; ", m.total_mass()) +
          format("gravity %.5g m/s^2 along -z of ", m.gravity) + shown(m.options.root) + "\n\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "  %-2s %-18s %-10s %-4s %-7s %-20s %-8s %-8s %-9s\n", "#",
-                "joint", "type", "dir", "axis", "position limits deg", "vel", "effort", "moves kg");
+  // The joint column as wide as the longest name shown (real robots' names run to 30 and more).
+  int width = 18;
+  for (const ChainJoint& j : m.joints)
+    width = std::max(width, static_cast<int>(shown(j.name).size()));
+  std::vector<char> buffer(static_cast<size_t>(width) + 256);
+  char* line = buffer.data();
+  std::snprintf(line, buffer.size(), "  %-2s %-*s %-10s %-4s %-7s %-20s %-8s %-8s %-9s\n", "#",
+                width, "joint", "type", "dir", "axis", "position limits deg", "vel", "effort",
+                "moves kg");
   out += line;
   for (int i = 0; i < m.nq(); ++i) {
     const ChainJoint& j = m.joints[i];
@@ -58,10 +65,10 @@ std::string chain_summary(const Model& m) {
                     j.type == JointType::Revolute ? "" : " m");
       limits = buf;
     }
-    std::snprintf(line, sizeof line, "  %-2d %-18s %-10s %-4s %-7s %-20s %-8.3g %-8.3g %-9.4f\n",
-                  i + 1, shown(j.name).c_str(), j.urdf_type.c_str(), j.reversed ? "rev" : "fwd",
-                  axis_text(j.axis_in_root).c_str(), limits.c_str(), j.limits.velocity,
-                  j.limits.effort, j.mass_moved);
+    std::snprintf(line, buffer.size(), "  %-2d %-*s %-10s %-4s %-7s %-20s %-8.3g %-8.3g %-9.4f\n",
+                  i + 1, width, shown(j.name).c_str(), j.urdf_type.c_str(),
+                  j.reversed ? "rev" : "fwd", axis_text(j.axis_in_root).c_str(), limits.c_str(),
+                  j.limits.velocity, j.limits.effort, j.mass_moved);
     out += line;
   }
   out +=
@@ -70,8 +77,8 @@ std::string chain_summary(const Model& m) {
   if (!m.locked.empty()) {
     out += "\nlocked joints:\n";
     for (const LockedJoint& l : m.locked)
-      out += "  " + shown(l.name) + " = " + format("%.6g", l.value) + " rad (" + l.reason +
-             (l.on_chain ? ", on the chain" : "") +
+      out += "  " + shown(l.name) + " = " + format("%.6g", l.value) +
+             (l.prismatic ? " m (" : " rad (") + l.reason + (l.on_chain ? ", on the chain" : "") +
              (l.out_of_range ? ", outside its range: --allow-out-of-range-locks" : "") + ")\n";
   }
   std::vector<std::string> names;

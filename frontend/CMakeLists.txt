@@ -5,6 +5,7 @@ add_library(safemotion_frontend
   chain_builder.cpp
   model.cpp
   mirror_pairs.cpp
+  name_suggestions.cpp
 )
 target_include_directories(safemotion_frontend PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(safemotion_frontend PUBLIC urdfdom::urdfdom_model console_bridge::console_bridge)

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "frontend/errors.hpp"
+#include "frontend/name_suggestions.hpp"
 
 namespace safemotion {
 namespace {
@@ -84,12 +85,11 @@ std::string exact_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string list_names(const std::vector<std::string>& names) {
+/// The names nearest to WANTED (a misspelling's likely meaning first), and how many there are.
+std::string nearest_of(const std::string& wanted, const std::vector<std::string>& names) {
   std::string out;
-  const size_t shown = std::min<size_t>(names.size(), 12);
-  for (size_t i = 0; i < shown; ++i) out += (i ? ", " : "") + names[i];
-  if (names.size() > shown) out += ", ... (" + std::to_string(names.size()) + " in all)";
-  return out;
+  for (const std::string& n : nearest_names(wanted, names, 5)) out += (out.empty() ? "" : ", ") + n;
+  return out + " (" + std::to_string(names.size()) + " in all)";
 }
 
 Mat3<double> zero_matrix() {
@@ -150,7 +150,7 @@ class ChainBuilder {
     std::vector<std::string> names;
     for (const auto& [n, l] : model_.links_) names.push_back(n);
     throw UserError(describe(urdf_.path, flag, "a link of robot '" + model_.getName() + "'",
-                             "'" + name + "'", "links are " + list_names(names)));
+                             "'" + name + "'", "the nearest links are " + nearest_of(name, names)));
   }
 
   /// Joints from the root link to the tip link, in order, and whether each is crossed backwards.
@@ -193,9 +193,10 @@ class ChainBuilder {
         std::vector<std::string> names;
         for (const auto& [n, j] : model_.joints_)
           if (is_moving_type(j->type)) names.push_back(n);
-        throw UserError(
-            describe(file, element, "a moving joint of robot '" + model_.getName() + "'",
-                     "no joint named '" + name + "'", "moving joints are " + list_names(names)));
+        throw UserError(describe(file, element,
+                                 "a moving joint of robot '" + model_.getName() + "'",
+                                 "no joint named '" + name + "'",
+                                 "the nearest moving joints are " + nearest_of(name, names)));
       }
       if (!is_moving_type(joint->type))
         throw UserError(describe(file, element, "a revolute, continuous or prismatic joint",
@@ -380,8 +381,8 @@ class ChainBuilder {
       const auto given = lock_reason_.find(j.name);
       const std::string reason =
           given != lock_reason_.end() ? given->second : (j.mimic ? "off-chain mimic" : "off-chain");
-      locked_.push_back(
-          {j.name, value, reversed_.count(j.name) > 0, reason, out_of_range(j, value, reason)});
+      locked_.push_back({j.name, value, reversed_.count(j.name) > 0, reason,
+                         out_of_range(j, value, reason), j.type == urdf::Joint::PRISMATIC});
     }
     const Transform<double> x = joint_transform(j, value);
     return {next, from.body, from.body_T_link * (backwards ? inverse(x) : x)};

@@ -47,6 +47,7 @@ struct LockedJoint {
   bool on_chain = false;      // locked on the root-tip path (else: off-chain, held at value)
   std::string reason;         // "--lock", "--plane sagittal", "off-chain" or "off-chain mimic"
   bool out_of_range = false;  // outside the URDF <limit> (only with --allow-out-of-range-locks)
+  bool prismatic = false;     // its value is in metres (else radians)
 };
 
 struct ChainOptions {

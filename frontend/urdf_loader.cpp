@@ -3,6 +3,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -38,7 +39,19 @@ class CapturedConsole : public console_bridge::OutputHandler {
     for (const std::string& m : errors_) out += (out.empty() ? "" : "; ") + m;
     return out;
   }
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Each warning once, in order of first appearance, with how often it came (urdfdom repeats
+  /// one per element, e.g. for every link without an inertial).
+  std::vector<std::pair<std::string, int>> distinct_warnings() const {
+    std::vector<std::pair<std::string, int>> out;
+    for (const std::string& w : warnings_) {
+      auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == w; });
+      if (it == out.end())
+        out.emplace_back(w, 1);
+      else
+        ++it->second;
+    }
+    return out;
+  }
 
  private:
   console_bridge::OutputHandler* previous_ = nullptr;
@@ -50,6 +63,10 @@ class CapturedConsole : public console_bridge::OutputHandler {
 LoadedUrdf load_urdf_string(const std::string& xml, const std::string& path) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
     throw UserError(describe(path, "file", "a URDF document", "an empty file"));
+  // xacro's output may keep the xmlns:xacro declaration, never a xacro element.
+  if (xml.find("<xacro:") != std::string::npos)
+    throw UserError(describe(path, "file", "a URDF document", "a xacro file (<xacro:...> elements)",
+                             "expand it first: xacro " + path + " > robot.urdf"));
   LoadedUrdf out;
   out.path = path;
   std::string reason;
@@ -64,8 +81,9 @@ LoadedUrdf load_urdf_string(const std::string& xml, const std::string& path) {
     const std::string errors = console.errors();
     if (!errors.empty()) reason = errors + (reason.empty() ? "" : "; " + reason);
     if (!reason.empty()) out.model = nullptr;
-    for (const std::string& w : console.warnings())
-      out.warnings.push_back(path + ": urdfdom: " + w);
+    for (const auto& [w, times] : console.distinct_warnings())
+      out.warnings.push_back(path + ": urdfdom: " + w +
+                             (times > 1 ? " (" + std::to_string(times) + " times)" : ""));
   }
   if (!out.model)
     throw UserError(path +

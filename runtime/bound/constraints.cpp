@@ -62,7 +62,7 @@ std::vector<Constraint> build_constraints(const Model& model, const KernelSet& k
   const OutputLayout& l = kernels.layout;
   std::vector<Constraint> out;
   auto add = [&](const std::string& name, const std::string& kind, Affine g, double limit) {
-    out.push_back({name, kind, std::move(g), limit});
+    out.push_back({name, kind, std::move(g), limit, std::nullopt});
   };
   for (int j = 0; j < n; ++j) {
     const ChainJoint& joint = model.joints[j];

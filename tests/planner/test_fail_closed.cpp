@@ -104,8 +104,8 @@ Trajectory ramp() {
 
 /// g0 = output 0 (signal 3 = 3 * joints), g1 = q itself (never poisoned); both far within limit.
 std::vector<Constraint> constraints() {
-  return {{"output0_max", "torque", {{{3, 1.0}}, 0.0}, 2.0},
-          {"q_max", "position", {{{0, 1.0}}, 0.0}, 2.0}};
+  return {{"output0_max", "torque", {{{3, 1.0}}, 0.0}, 2.0, std::nullopt},
+          {"q_max", "position", {{{0, 1.0}}, 0.0}, 2.0, std::nullopt}};
 }
 
 Discretisation safe(const std::string& form, double tol = 0.0) {
