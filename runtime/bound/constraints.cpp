@@ -9,15 +9,6 @@
 namespace safemotion {
 namespace {
 
-/// The x extent of a sole, intersected with RANGE when one is given too.
-std::pair<double, double> x_extent(const Polygon& sole,
-                                   const std::optional<std::pair<double, double>>& range) {
-  std::pair<double, double> e{sole[0].first, sole[0].first};
-  for (const auto& [x, y] : sole) e = {std::min(e.first, x), std::max(e.second, x)};
-  if (range) e = {std::max(e.first, range->first), std::min(e.second, range->second)};
-  return e;
-}
-
 /// n . p <= d: the half-planes whose intersection is inside a convex polygon. Each edge's
 /// normal is computed in double (so the line turns by an ulp or so) and its offset is the lower
 /// bound of n . v over both of the edge's corners, so the half-plane never reaches outside them.
@@ -98,8 +89,7 @@ std::vector<Constraint> build_constraints(const Model& model, const KernelSet& k
     add("zmp_" + axis + "_min", "zmp", {{{moment, moment_sign}, {fz, range.first}}, 0.0}, 0.0);
   };
   const bool planar = l.zmp_count < 2;
-  std::optional<std::pair<double, double>> zmp_x = o.zmp_x;
-  if (!o.sole.empty() && planar) zmp_x = x_extent(o.sole, zmp_x);
+  const std::optional<std::pair<double, double>> zmp_x = planar ? zmp_x_range(o) : o.zmp_x;
   if (zmp_x) zmp("x", *zmp_x, l.zmp, ny, 1.0);
   if (o.zmp_y && !planar) zmp("y", *o.zmp_y, l.zmp + 1, nx, -1.0);
   if (!o.sole.empty() && !planar) {
@@ -174,6 +164,14 @@ bool is_convex_polygon(const Polygon& corners) {
 
 bool has_contact_rows(const ConstraintOptions& o) {
   return o.zmp_x || o.zmp_y || !o.sole.empty() || o.friction;
+}
+
+std::optional<std::pair<double, double>> zmp_x_range(const ConstraintOptions& o) {
+  if (o.sole.empty()) return o.zmp_x;
+  std::pair<double, double> e{o.sole[0].first, o.sole[0].first};
+  for (const auto& [x, y] : o.sole) e = {std::min(e.first, x), std::max(e.second, x)};
+  if (o.zmp_x) e = {std::max(e.first, o.zmp_x->first), std::min(e.second, o.zmp_x->second)};
+  return e;
 }
 
 bool depends_on_acceleration(const Affine& g, int joints, const OutputLayout& layout) {

@@ -66,6 +66,10 @@ bool is_convex_polygon(const Polygon& corners);
 /// True when any row needs the ground to push (a ZMP bound or friction): then f_z >= f_min > 0.
 bool has_contact_rows(const ConstraintOptions& o);
 
+/// The x range [min, max] the ZMP must stay in: zmp_x, within the sole's x extent when a sole is
+/// given (a planar chain's zmp_x rows bound exactly this; a 3-D chain's sole rows imply it).
+std::optional<std::pair<double, double>> zmp_x_range(const ConstraintOptions& o);
+
 /// Every constraint of the model's limits and the options, in a fixed order (per joint in chain
 /// order: position, then velocity, then torque; then ZMP (bounds, then sole edges), contact
 /// (normal force, friction), clearance (tip, then swing-sole corners); then the instant rows

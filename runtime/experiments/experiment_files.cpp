@@ -12,9 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include "frontend/errors.hpp"
-#include "runtime/bound/trajectory_report.hpp"
 #include "runtime/planner/setup.hpp"
 
 namespace safemotion::experiments {
@@ -59,13 +59,14 @@ ExperimentTrajectory load_experiment_trajectory(const std::string& file) {
   const std::string dir = fs::path(file).parent_path().string();
   ModelWithKernels mk =
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
-  std::vector<Constraint> constraints = planner::document_constraints(doc, mk, file).checked;
-  const ConstraintOptions options = constraint_options(doc.extra, file);
+  planner::DocumentConstraints c = planner::document_constraints(doc, mk, file);
   std::string method;
   const auto m = doc.extra.find("method");
   if (m != doc.extra.end() && m->is_object() && m->contains("name") && (*m)["name"].is_string())
     method = (*m)["name"].get<std::string>();
-  return {file, std::move(doc), std::move(mk), std::move(constraints), options.zmp_x, method};
+  const auto zmp_x = zmp_x_range(c.options);
+  return {file,  std::move(doc), std::move(mk), std::move(c.checked), std::move(c.options),
+          zmp_x, method};
 }
 
 std::vector<double> signals_at(const ExperimentTrajectory& t, double s) {
@@ -98,6 +99,41 @@ int method_int(const ExperimentTrajectory& t, const char* key, int fallback) {
                            std::string("give it on the command line (--") + key + ")"));
 }
 
+std::vector<double> dense_points(int n) {
+  std::vector<double> s;
+  for (int i = 0; i < n; ++i) s.push_back(split_point(0.0, 1.0, i, n - 1));
+  return s;
+}
+
+std::vector<double> classical_grid(int n) {
+  return n == 1 ? std::vector<double>{0.5} : dense_points(n);
+}
+
+IntervalSetting interval_setting(const ExperimentTrajectory& t, int intervals, int splits,
+                                 const std::string& form, int order) {
+  IntervalSetting r;
+  r.intervals = intervals > 0 ? intervals : method_int(t, "intervals", 0);
+  r.settings.splits = splits > 0 ? splits : method_int(t, "splits", 128);
+  std::string name = form;
+  if (name.empty()) {
+    const auto m = t.doc.extra.find("method");
+    name =
+        m != t.doc.extra.end() && m->is_object() && m->contains("form") && (*m)["form"].is_string()
+            ? (*m)["form"].get<std::string>()
+            : "natural";
+  }
+  try {
+    r.settings.form = parse_form(name);
+  } catch (const std::invalid_argument&) {
+    throw UserError(describe(t.file, "method.form", "natural, centered or taylor", name));
+  }
+  r.settings.order = order > 0 ? order : method_int(t, "order", 2);
+  r.label = "K = " + std::to_string(r.intervals) +
+            " intervals, N_b = " + std::to_string(r.settings.splits) + ", " + name +
+            (r.settings.form == Form::Taylor ? std::to_string(r.settings.order) : "");
+  return r;
+}
+
 void check_output_name(const std::string& name) {
   const bool plain =
       !name.empty() && name[0] != '.' && std::all_of(name.begin(), name.end(), [](char c) {
@@ -114,6 +150,14 @@ std::string num(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", x);
   return buf;
+}
+
+std::string fixed(double x, int digits) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << x;
+  return o.str();
 }
 
 std::string exact(double x) {

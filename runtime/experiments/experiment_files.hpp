@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "runtime/bound/constraints.hpp"
+#include "runtime/bound/interval_bound.hpp"
 #include "runtime/kernels/model_kernels.hpp"
 #include "runtime/trajectory/trajectory_file.hpp"
 
@@ -20,9 +21,12 @@ struct ExperimentTrajectory {
   std::string file;
   TrajectoryDocument doc;
   ModelWithKernels mk;
-  std::vector<Constraint> constraints;             // the file's, with their real limits
-  std::optional<std::pair<double, double>> zmp_x;  // the file's problem.zmp.x, if stated
-  std::string method;                              // method.name ("classical", "safe") or ""
+  std::vector<Constraint> constraints;  // the file's, with their real limits
+  ConstraintOptions options;            // what those rows were built from
+  /// The x range the ZMP must stay in, if the file states one: problem.zmp.x within the x
+  /// extent of problem.contact.sole (zmp_x_range).
+  std::optional<std::pair<double, double>> zmp_x;
+  std::string method;  // method.name ("classical", "safe") or ""
 };
 
 /// Reads FILE and builds its model and kernels (shipped ones). Throws UserError naming the file.
@@ -37,12 +41,32 @@ int zmp_signal(const ExperimentTrajectory& t);
 /// An integer of the file's "method" block, or FALLBACK when absent (0: required, UserError).
 int method_int(const ExperimentTrajectory& t, const char* key, int fallback);
 
+/// N evenly spaced instants s_i = i / (N - 1), both ends included (N >= 2): the dense samples.
+std::vector<double> dense_points(int n);
+/// The classical planner's N grid points s_k = k / (N - 1), or 0.5 alone for N = 1 (the same
+/// points as runtime/planner/nlp.cpp).
+std::vector<double> classical_grid(int n);
+
+/// How a figure bounds a safe plan: K intervals, each by IntervalBounder::uniform with SETTINGS.
+struct IntervalSetting {
+  int intervals = 0;
+  BoundSettings settings;
+  std::string label;  // "K = 5 intervals, N_b = 8, taylor4"
+};
+/// K, N_b, the form and its Taylor order from the command line where given (> 0, non-empty),
+/// else from T's "method" block (K required; N_b 128, the natural form and order 2 when absent).
+/// Throws UserError naming the file for a bad method.form or a missing K.
+IntervalSetting interval_setting(const ExperimentTrajectory& t, int intervals, int splits,
+                                 const std::string& form, int order);
+
 /// Throws UserError unless NAME (the --name option) is a plain file stem: letters, digits, '_',
 /// '-' and '.', not starting with '.'.
 void check_output_name(const std::string& name);
 
 /// "%.9g", or NaN for a non-finite value (gnuplot skips it): numbers in scripts and labels.
 std::string num(double x);
+/// X with DIGITS decimals: numbers in tables and legends.
+std::string fixed(double x, int digits);
 /// "%.17g" (reads back as the same double), or NaN: numbers in data files, so a guaranteed bound
 /// written there still encloses what it encloses.
 std::string exact(double x);

@@ -46,14 +46,6 @@ std::string default_label(const ExperimentTrajectory& t) {
   return l;
 }
 
-std::string fixed(double x, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << x;
-  return o.str();
-}
-
 }  // namespace
 
 int run_stick(const StickOptions& o, std::ostream& out) {

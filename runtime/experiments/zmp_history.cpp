@@ -48,11 +48,8 @@ Panel classical_panel(const ZmpHistoryOptions& o) {
   p.duration = t.doc.trajectory.duration();
   p.sole = t.zmp_x;
   const int n = o.grid > 0 ? o.grid : method_int(t, "grid", 0);
-  std::vector<double> grid, dense;
-  for (int k = 0; k < n; ++k) grid.push_back(n == 1 ? 0.5 : split_point(0.0, 1.0, k, n - 1));
-  for (int i = 0; i < o.samples; ++i) dense.push_back(split_point(0.0, 1.0, i, o.samples - 1));
-  p.dense = sample_zmp(t, dense);
-  p.nodes = sample_zmp(t, grid);
+  p.dense = sample_zmp(t, dense_points(o.samples));
+  p.nodes = sample_zmp(t, classical_grid(n));
   p.setting = "N = " + std::to_string(n) + " grid points";
   return p;
 }
@@ -64,37 +61,19 @@ Panel safe_panel(const ZmpHistoryOptions& o) {
   p.file = o.safe;
   p.duration = t.doc.trajectory.duration();
   p.sole = t.zmp_x;
-  BoundSettings settings;
-  const int k = o.intervals > 0 ? o.intervals : method_int(t, "intervals", 0);
-  settings.splits = o.splits > 0 ? o.splits : method_int(t, "splits", 128);
-  std::string form = o.form;
-  if (form.empty()) {
-    const auto& m =
-        t.doc.extra.contains("method") ? t.doc.extra["method"] : nlohmann::ordered_json();
-    form = m.is_object() && m.contains("form") && m["form"].is_string()
-               ? m["form"].get<std::string>()
-               : "natural";
-  }
-  try {
-    settings.form = parse_form(form);
-  } catch (const std::invalid_argument&) {
-    throw UserError(describe(o.safe, "method.form", "natural, centered or taylor", form));
-  }
-  settings.order = o.order > 0 ? o.order : method_int(t, "order", 2);
-  std::vector<double> dense;
-  for (int i = 0; i < o.samples; ++i) dense.push_back(split_point(0.0, 1.0, i, o.samples - 1));
-  p.dense = sample_zmp(t, dense);
+  const IntervalSetting b = interval_setting(t, o.intervals, o.splits, o.form, o.order);
+  p.dense = sample_zmp(t, dense_points(o.samples));
 
   const InputEnclosures inputs(t.doc.trajectory);
   IntervalBounder bounder(*t.mk.kernels, inputs);
   const std::vector<Affine> zmp = {Affine{{{zmp_signal(t), 1.0}}, 0.0}};
-  for (int i = 0; i < k; ++i) {
-    const double s0 = split_point(0.0, 1.0, i, k), s1 = split_point(0.0, 1.0, i + 1, k);
-    const Interval e = bounder.uniform(zmp, s0, s1, settings)[0].enclosure;
+  for (int i = 0; i < b.intervals; ++i) {
+    const double s0 = split_point(0.0, 1.0, i, b.intervals),
+                 s1 = split_point(0.0, 1.0, i + 1, b.intervals);
+    const Interval e = bounder.uniform(zmp, s0, s1, b.settings)[0].enclosure;
     p.boxes.push_back({s0 * p.duration, s1 * p.duration, s0, s1, e});
   }
-  p.setting = "K = " + std::to_string(k) + " intervals, N_b = " + std::to_string(settings.splits) +
-              ", " + form + (settings.form == Form::Taylor ? std::to_string(settings.order) : "");
+  p.setting = b.label;
   return p;
 }
 
@@ -152,14 +131,6 @@ Outside outside(const Panel& p) {
     in_run = out;
   }
   return r;
-}
-
-std::string fixed(double x, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << x;
-  return o.str();
 }
 
 std::string data_file(const std::vector<Panel>& panels) {
