@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "runtime/experiments/step_history.hpp"
 #include "runtime/experiments/stick_figure.hpp"
 #include "runtime/experiments/zmp_enclosure.hpp"
 #include "runtime/experiments/zmp_history.hpp"
@@ -10,29 +11,50 @@
 
 namespace safemotion::experiments {
 
+namespace {
+
+/// The options zmp-history and step-history share: a classical and a safe plan, drawn with the
+/// grid, intervals and bounds of their files unless given.
+template <class Options>
+void add_plan_pair_options(CLI::App* cmd, Options& o) {
+  cmd->add_option("--classical", o.classical, "classical plan (trajectory file)");
+  cmd->add_option("--safe", o.safe, "safe plan (trajectory file)");
+  cmd->add_option("-o", o.output_dir, "write NAME.{dat,md,gp,png,svg} here");
+  cmd->add_option("--name", o.name, "output file stem")->capture_default_str();
+  cmd->add_option("--samples", o.samples, "dense samples per curve")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1 << 22));
+  cmd->add_option("--grid", o.grid, "grid points N (default: the classical file's)")
+      ->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--intervals", o.intervals, "intervals K (default: the safe file's)")
+      ->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--splits", o.splits, "N_b (default: the safe file's)")
+      ->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--form", o.form, "inclusion form of the boxes (default: the safe file's)")
+      ->check(CLI::IsMember({"natural", "centered", "taylor"}));
+  cmd->add_option("--order", o.order, "Taylor order for --form taylor")
+      ->check(CLI::Range(1, kMaxTaylorOrder));
+}
+
+}  // namespace
+
 Command add_zmp_history_experiment(CLI::App& experiment) {
   auto o = std::make_shared<ZmpHistoryOptions>();
   CLI::App* cmd = experiment.add_subcommand(
       "zmp-history",
       "figures 2 and 5: the ZMP of a classical plan (grid nodes) and a safe plan (interval boxes)");
-  cmd->add_option("--classical", o->classical, "classical plan (trajectory file)");
-  cmd->add_option("--safe", o->safe, "safe plan (trajectory file)");
-  cmd->add_option("-o", o->output_dir, "write NAME.{dat,md,gp,png,svg} here");
-  cmd->add_option("--name", o->name, "output file stem")->capture_default_str();
-  cmd->add_option("--samples", o->samples, "dense samples per curve")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 1 << 22));
-  cmd->add_option("--grid", o->grid, "grid points N (default: the classical file's)")
-      ->check(CLI::Range(1, 1 << 16));
-  cmd->add_option("--intervals", o->intervals, "intervals K (default: the safe file's)")
-      ->check(CLI::Range(1, 1 << 16));
-  cmd->add_option("--splits", o->splits, "N_b (default: the safe file's)")
-      ->check(CLI::Range(1, 1 << 20));
-  cmd->add_option("--form", o->form, "inclusion form of the boxes (default: the safe file's)")
-      ->check(CLI::IsMember({"natural", "centered", "taylor"}));
-  cmd->add_option("--order", o->order, "Taylor order for --form taylor")
-      ->check(CLI::Range(1, kMaxTaylorOrder));
+  add_plan_pair_options(cmd, *o);
   return {cmd, [o] { return run_zmp_history(*o, std::cout); }};
+}
+
+Command add_step_history_experiment(CLI::App& experiment) {
+  auto o = std::make_shared<StepHistoryOptions>();
+  CLI::App* cmd = experiment.add_subcommand(
+      "step-history",
+      "the physical step: swing-sole height, normal force, friction ratio and ZMP of a classical "
+      "plan (grid nodes) and a safe plan (interval boxes)");
+  add_plan_pair_options(cmd, *o);
+  return {cmd, [o] { return run_step_history(*o, std::cout); }};
 }
 
 Command add_zmp_enclosure_experiment(CLI::App& experiment) {

@@ -1,6 +1,6 @@
 // The figure experiments as subcommands of `safeplan experiment` (runtime/cli/
 // experiment_command.cpp lists them): zmp-history (figures 2 and 5), zmp-enclosure (figure 4),
-// stick (figures 3, 6 and 7).
+// stick (figures 3, 6 and 7), step-history (the physical step's conditions over time).
 #pragma once
 
 #include "runtime/cli/command.hpp"
@@ -10,5 +10,6 @@ namespace safemotion::experiments {
 Command add_zmp_history_experiment(CLI::App& experiment);
 Command add_zmp_enclosure_experiment(CLI::App& experiment);
 Command add_stick_experiment(CLI::App& experiment);
+Command add_step_history_experiment(CLI::App& experiment);
 
 }  // namespace safemotion::experiments
