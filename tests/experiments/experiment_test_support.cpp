@@ -7,10 +7,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "runtime/kernels/model_kernels.hpp"
@@ -151,13 +153,19 @@ std::vector<Rows> data_blocks(const std::string& path) {
   return blocks;
 }
 
-std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<double>& ss) {
+namespace {
+
+/// The point kernel's outputs of trajectory FILE at each of SS (one vector each), and its layout.
+std::vector<std::vector<double>> kernel_outputs(const std::string& file,
+                                                const std::vector<double>& ss,
+                                                OutputLayout* layout) {
   const TrajectoryDocument doc = read_trajectory_file(file);
   const std::string dir = fs::path(file).parent_path().string();
   const ModelWithKernels mk =
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
   const KernelSet& k = *mk.kernels;
-  std::vector<double> zmp;
+  *layout = k.layout;
+  std::vector<std::vector<double>> out;
   std::vector<double> v(static_cast<size_t>(k.inputs() + k.outputs()));
   for (double s : ss) {
     const TrajectorySample x = doc.trajectory.sample(s);
@@ -165,10 +173,42 @@ std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<d
     std::copy(x.qd.begin(), x.qd.end(), v.begin() + k.joints);
     std::copy(x.qdd.begin(), x.qdd.end(), v.begin() + 2 * k.joints);
     k.values(v.data(), v.data() + k.inputs());
-    const double* wrench = v.data() + k.inputs() + k.layout.base_wrench;  // force, then moment
-    zmp.push_back(-wrench[4] / wrench[2]);
+    out.emplace_back(v.begin() + k.inputs(), v.end());
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<double>& ss) {
+  OutputLayout l;
+  std::vector<double> zmp;
+  for (const std::vector<double>& o : kernel_outputs(file, ss, &l))
+    zmp.push_back(-o[l.base_wrench + 4] / o[l.base_wrench + 2]);  // force, then moment
   return zmp;
+}
+
+std::vector<StepValues> step_values(const std::string& file, const std::vector<double>& ss) {
+  const nlohmann::json doc = nlohmann::json::parse(file_text(file));
+  const nlohmann::json& sole = doc.at("problem").at("swing").at("sole");
+  OutputLayout l;
+  std::vector<StepValues> out;
+  for (const std::vector<double>& o : kernel_outputs(file, ss, &l)) {
+    // A corner (x, y, 0) of the swing sole's frame is at height p_z + R_zx x + R_zy y.
+    const double* p = &o[l.tip_position];
+    const double* r = &o[l.tip_rotation];  // row-major, tip frame to root frame
+    StepValues v;
+    v.lowest_corner = INFINITY;
+    for (const auto& c : sole)
+      v.lowest_corner =
+          std::min(v.lowest_corner, p[2] + r[6] * c[0].get<double>() + r[7] * c[1].get<double>());
+    const double* w = &o[l.base_wrench];
+    v.fz = w[2];
+    v.fx = w[0];
+    v.zmp = -w[4] / w[2];
+    out.push_back(v);
+  }
+  return out;
 }
 
 }  // namespace safemotion::experiments::testing

@@ -1,7 +1,8 @@
 // What the figure-experiment tests share: a scratch directory, running safeplan, reading the
 // outputs back (PNG signature, SVG parsed as XML with libxml2, the gnuplot data blocks), and the
-// ZMP of a trajectory evaluated independently of runtime/experiments/ (x = -n_y / f_z from the
-// point kernel's ground wrench, not its ZMP output).
+// ZMP and a physical step's conditions evaluated independently of runtime/experiments/ (from the
+// point kernel's ground wrench and tip pose: x = -n_y / f_z, not its ZMP output; corner heights
+// from the sole's outline, not the constraint rows).
 #pragma once
 
 #include <string>
@@ -48,5 +49,14 @@ std::vector<Rows> data_blocks(const std::string& path);
 
 /// The ZMP x of trajectory FILE at normalised times S, from the ground wrench.
 std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<double>& s);
+
+/// A physical step's conditions at an instant, from the point kernel's tip pose and ground
+/// wrench and the file's problem.swing.sole (not from its constraint rows).
+struct StepValues {
+  double lowest_corner = 0.0;  // the lowest swing-sole corner's height, m
+  double fz = 0.0, fx = 0.0;   // the ground's force on the stance sole, N
+  double zmp = 0.0;            // -n_y / f_z, m
+};
+std::vector<StepValues> step_values(const std::string& file, const std::vector<double>& s);
 
 }  // namespace safemotion::experiments::testing

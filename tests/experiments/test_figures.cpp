@@ -287,6 +287,9 @@ TEST(Experiments, BadInputExitsTwoAndWritesNothing) {
       {{"zmp-enclosure", "--trajectory", kReference, "--splits", "0", "-o", out}, "--splits"},
       {{"stick", "--trajectory", kReference, "--label", "a", "--label", "b", "-o", out}, "--label"},
       {{"stick", "--trajectory", dir.path + "/missing.json", "-o", out}, "missing.json"},
+      {{"step-history", "-o", out}, "expected --classical TRAJ and/or --safe TRAJ"},
+      // The reference step has no swing sole, contact or friction: not a physical step.
+      {{"step-history", "--classical", kReference, "--grid", "5", "-o", out}, "problem.swing.sole"},
   };
   for (const BadCase& c : cases) {
     std::vector<std::string> args = {"experiment"};
