@@ -200,11 +200,14 @@ Json coverage_json(const std::vector<Constraint>& checked, const Model& model,
   if (rows("zmp_") == 0) {
     no.push_back("balance not checked: the file has no zmp bound and no contact.sole");
   } else {
-    family("zmp_x", "balance: the ZMP along x", "the file bounds it along y only");
-    if (!planar)
-      family(rows("zmp_sole") > 0 ? "zmp_sole" : "zmp_y",
-             rows("zmp_sole") > 0 ? "balance: the ZMP inside the sole polygon"
-                                  : "balance: the ZMP along y",
+    // A 3-D chain's sole polygon rows bound the ZMP along x and y at once: x and y ranges are
+    // then extra, not missing.
+    const bool sole = rows("zmp_sole") > 0;
+    if (sole) family("zmp_sole", "balance: the ZMP inside the sole polygon", "");
+    if (!sole || rows("zmp_x") > 0)
+      family("zmp_x", "balance: the ZMP along x", "the file bounds it along y only");
+    if (!planar && (!sole || rows("zmp_y") > 0))
+      family("zmp_y", "balance: the ZMP along y",
              "the file has no zmp.y bound and no contact.sole");
   }
   if (rows("normal_force_min") > 0)

@@ -3,9 +3,9 @@
 #   - models/test/arm3d_reach.yaml, a fixed-base 3-D arm, with ARM_PLANNER (the arm's
 #     ahead-of-time planner, tests/aot: compiling its kernels just in time takes over a minute):
 #     the safe time-minimum plan is certified and `safeplan verify` agrees;
-#   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D leg chain with both ZMP bounds: the file
-#     is valid against the model and the solver starts (one iteration: exit 1, max_iterations);
-#     the full solve takes ~700 iterations, too long for CI (docs/RESULTS.md has its figures).
+#   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D physical step (ZMP in the sole polygon,
+#     friction pyramid, swing-sole clearance, lift and flat ends): one iteration is exit 1 with
+#     max_iterations and no file; the full solve (about 10 s) is certified, and verify agrees.
 #   plan_models_test.sh SAFEPLAN ARM_PLANNER SOURCE_DIR
 set -u
 safeplan=$1
@@ -32,6 +32,17 @@ if [ "$code" -ne 1 ] || ! grep -q "max_iterations" "$work/out3d"; then
   cat "$work/out3d"; status=1
 fi
 [ -e "$work/step3d.json" ] && { echo "FAIL: step5cm_3d wrote a file"; status=1; }
+
+if ! "$safeplan" plan "$src/models/hoap3/step5cm_3d.yaml" -o "$work/step3d.json" >"$work/out3d" 2>&1; then
+  echo "FAIL: step5cm_3d did not plan"; cat "$work/out3d"; status=1
+elif ! grep -q "certified   yes" "$work/out3d"; then
+  echo "FAIL: step5cm_3d is not certified"; cat "$work/out3d"; status=1
+elif ! "$safeplan" verify "$work/step3d.json" >"$work/verify3d.json" 2>"$work/verify3d.err"; then
+  echo "FAIL: safeplan verify rejects step5cm_3d's plan"; cat "$work/verify3d.err"; status=1
+elif grep -q "not checked" "$work/verify3d.err"; then
+  echo "FAIL: verify says a constraint family of step5cm_3d is not checked"; cat "$work/verify3d.err"
+  status=1
+fi
 
 [ "$status" -eq 0 ] && echo "plan_models_test: all cases pass"
 exit "$status"
