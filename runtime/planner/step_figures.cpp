@@ -37,6 +37,7 @@ StepFigures step_figures(const Model& model, const KernelSet& kernels, const Tra
   const OutputLayout& l = kernels.layout;
   const int fx = signal_output(n, l.base_wrench), fy = fx + 1, fz = fx + 2;
   const bool planar = l.zmp_count < 2;
+  f.planar = planar;
   bool contact = false, friction = false;
   std::vector<const Constraint*> corners, lifts;
   for (const Constraint& c : constraints) {
@@ -95,8 +96,10 @@ std::string step_figures_lines(const StepFigures& f, double duration) {
            format("%.1f", 100.0 * f.min_normal_force->value / f.weight) + " % of the weight)" +
            when(*f.min_normal_force) + "\n";
     if (f.max_friction_ratio)
-      out += "              friction ratio |f_t| / f_z <= " +
-             format("%.4f", f.max_friction_ratio->value) + when(*f.max_friction_ratio) + "\n";
+      out += std::string("              friction ratio ") +
+             (f.planar ? "|f_x| / f_z" : "max(|f_x|, |f_y|) / f_z") +
+             " <= " + format("%.4f", f.max_friction_ratio->value) + when(*f.max_friction_ratio) +
+             "\n";
   }
   if (f.lowest_corner) {
     out += "  swing sole  lowest corner " + format("%.4g", f.lowest_corner->value) + " m" +

@@ -1,7 +1,8 @@
 // What a person wants to know about a planned step, sampled densely (information, not part of
 // any verdict: the certificate and `safeplan verify` decide safety): the smallest normal force
 // at the stance sole (and its share of the robot's weight), the largest friction ratio
-// |f_t| / f_z, the lowest swing-sole corner over the whole motion, and how high the lowest
+// |f_x| / f_z (3-D: max(|f_x|, |f_y|) / f_z, the friction pyramid's measure), the lowest
+// swing-sole corner over the whole motion, and how high the lowest
 // corner gets (its highest point, and its height at the lift instant when a lift is asked).
 // Sampled at the same N points as the dense check (ends included).
 #pragma once
@@ -24,7 +25,9 @@ struct StepFigures {
   };
   std::optional<At> min_normal_force;    // newtons, with contact rows
   double weight = 0.0;                   // the chain's weight, newtons
-  std::optional<At> max_friction_ratio;  // max |f_t| / f_z (3-D: max of |f_x|, |f_y|), with rows
+  std::optional<At> max_friction_ratio;  // max |f_x| / f_z (3-D: max(|f_x|, |f_y|) / f_z, the
+                                         // pyramid's measure), with friction rows
+  bool planar = true;                    // a sagittal chain (f_x only)
   std::optional<At> lowest_corner;       // min over s of the lowest swing-sole corner, metres
   std::optional<At> highest_lift;        // max over s of the lowest corner's height
   std::optional<At> lift_at_instant;     // the lowest corner at the lift instant (swing.lift)
