@@ -30,10 +30,16 @@ Command add_plan_command(CLI::App& app) {
             options.verbose = f->verbose;
             const planner::PlanResult r = planner::plan(p, mk, options);
             if (r.document) planner::write_plan(f->output, r);
+            if (!r.document && r.failed_document) planner::write_failed_plan(f->output, r);
             std::ostream& out = r.exit_code == 0 ? std::cout : std::cerr;
             out << planner::plan_summary(p, r);
-            out << "safeplan: " << r.message
-                << (r.document ? "; wrote " + f->output : "; nothing written") << "\n";
+            const std::string wrote = r.document ? "; wrote " + f->output
+                                      : r.failed_document
+                                          ? "; no plan written: the solver's last point is in " +
+                                                planner::failed_plan_path(f->output) +
+                                                " (not a plan, for inspection)"
+                                          : "; nothing written";
+            out << "safeplan: " << r.message << wrote << "\n";
             return r.exit_code;
           }};
 }

@@ -119,7 +119,7 @@ RunRecord record_from_plan(const Problem& problem, const planner::PlanResult& re
   }
   r.run_seconds = run_seconds;
   r.certified = result.certified;
-  if (result.dense) {
+  if (result.dense && result.solve.converged) {  // a failed solve's last point has one too
     const std::vector<planner::DenseCheck::Item>& items = result.dense->items;
     for (std::size_t i = 0; i < items.size() && i < result.constraints.size(); ++i) {
       const double excess = items[i].worst - result.constraints[i].limit;

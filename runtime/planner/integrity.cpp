@@ -145,6 +145,12 @@ Integrity check_integrity(const TrajectoryDocument& doc, const ModelWithKernels&
                              cert[key].dump() + ")");
     }
   }
+  if (doc.extra.contains("failed")) {
+    out.ok = false;
+    out.problems.push_back(
+        "the file is the last point of a solve that did not converge (safeplan plan wrote it for "
+        "inspection): not a plan");
+  }
   if (trusted) {
     out.report["claim"] = "not checked: the given problem file's constraints are checked instead";
   } else if (claims_certified(doc.extra)) {

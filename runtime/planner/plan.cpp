@@ -1,6 +1,8 @@
 #include "runtime/planner/plan.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "codegen/model_hash.hpp"
@@ -77,6 +79,35 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
   return j;
 }
 
+/// The five constraints the dense check finds most violated (g - limit > 0), compared relative to
+/// max(1, |limit|) as the summary compares margins.
+std::vector<PlanResult::Violation> worst_violations(const DenseCheck& d,
+                                                    const std::vector<Constraint>& constraints,
+                                                    double duration) {
+  std::vector<std::pair<double, PlanResult::Violation>> all;
+  for (size_t c = 0; c < constraints.size(); ++c) {
+    const double excess = d.items[c].worst - constraints[c].limit;
+    if (!(excess > 0.0) && !std::isnan(excess)) continue;
+    const double scale = std::max(1.0, std::fabs(constraints[c].limit));
+    all.push_back({std::isnan(excess) ? INFINITY : excess / scale,
+                   {constraints[c].name, excess, d.items[c].at, d.items[c].at * duration}});
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<PlanResult::Violation> out;
+  for (size_t i = 0; i < all.size() && i < 5; ++i) out.push_back(all[i].second);
+  return out;
+}
+
+Json failed_json(const PlanResult& r) {
+  Json worst = Json::array();
+  for (const PlanResult::Violation& v : r.failed_violations)
+    worst.push_back({{"constraint", v.constraint}, {"excess", v.excess}, {"s", v.s}, {"t", v.t}});
+  return {{"status", r.solve.status},
+          {"note", "the last point of a solve that did not converge: not a plan, not certified"},
+          {"most_violated", worst}};
+}
+
 }  // namespace
 
 Json safe_discretisation_json(const Discretisation& d) {
@@ -127,12 +158,32 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   r.solve = solve_with_ipopt(nlp, start, settings);
   r.counters = nlp.counters();
   r.status = r.solve.status;
+  ModelReference ref = problem.model;
+  ref.joints.clear();
+  for (const ChainJoint& j : mk.model.joints) ref.joints.push_back(j.name);
   if (!r.solve.converged || r.solve.x.empty()) {
     r.exit_code = 1;
     r.message = "no trajectory: the solver stopped with status " + r.solve.status + " after " +
                 std::to_string(r.solve.iterations) + " iterations" +
                 (r.solve.restarts > 0 ? " in " + std::to_string(r.solve.restarts + 1) + " starts"
                                       : std::string());
+    if (!r.solve.x.empty()) {
+      try {
+        const Trajectory last = nlp.trajectory(r.solve.x.data());
+        r.dense = dense_check(kernels, last, r.constraints, options.dense_samples);
+        r.failed_violations = worst_violations(*r.dense, r.constraints, last.duration());
+        TrajectoryDocument doc{ref, last, Json::object()};
+        doc.extra["failed"] = failed_json(r);
+        doc.extra["problem"] = problem_json(problem, model);
+        doc.extra["method"] = method_json(problem);
+        doc.extra["solver"] = solver_json(r, problem, nlp, settings);
+        doc.extra["dense_check"] = dense_json(*r.dense, r.constraints);
+        doc.extra["certified"] = false;
+        r.failed_document = std::move(doc);
+      } catch (const std::invalid_argument&) {
+        // The last iterate gives no trajectory (T <= 0): nothing to inspect.
+      }
+    }
     return r;
   }
 
@@ -155,9 +206,6 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
                 (r.certified ? "certified" : "not certified (" + r.certificate->failure + ")");
   }
 
-  ModelReference ref = problem.model;
-  ref.joints.clear();
-  for (const ChainJoint& j : mk.model.joints) ref.joints.push_back(j.name);
   TrajectoryDocument doc{ref, trajectory, Json::object()};
   Json& extra = doc.extra;
   extra["problem"] = problem_json(problem, model);
@@ -176,17 +224,39 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   return r;
 }
 
-void write_plan(const std::string& path, const PlanResult& result) {
+namespace {
+
+/// DOC written to PATH with its URDF path relative to PATH's folder.
+void write_document(const std::string& path, TrajectoryDocument doc) {
   namespace fs = std::filesystem;
-  if (!result.document)
-    throw UserError(
-        describe(path, "(file)", "a trajectory to write", "none (" + result.status + ")"));
-  TrajectoryDocument doc = *result.document;
   const fs::path urdf = fs::absolute(fs::path(doc.model.urdf)).lexically_normal();
   const fs::path dir = fs::absolute(fs::path(path)).lexically_normal().parent_path();
   const fs::path relative = urdf.lexically_relative(dir);
   doc.model.urdf = relative.empty() ? urdf.string() : relative.string();
   write_trajectory_file(path, doc);
+}
+
+}  // namespace
+
+void write_plan(const std::string& path, const PlanResult& result) {
+  if (!result.document)
+    throw UserError(
+        describe(path, "(file)", "a trajectory to write", "none (" + result.status + ")"));
+  write_document(path, *result.document);
+}
+
+std::string failed_plan_path(const std::string& path) {
+  const std::string suffix = ".json";
+  if (path.size() > suffix.size() &&
+      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return path.substr(0, path.size() - suffix.size()) + ".failed.json";
+  return path + ".failed.json";
+}
+
+void write_failed_plan(const std::string& path, const PlanResult& result) {
+  if (!result.failed_document)
+    throw UserError(describe(path, "(file)", "a failed solve's last point to write", "none"));
+  write_document(failed_plan_path(path), *result.failed_document);
 }
 
 }  // namespace safemotion::planner

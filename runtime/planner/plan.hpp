@@ -47,6 +47,15 @@ struct PlanResult {
   bool certified = false;                      // the certificate holds (safe or classical)
   std::string message;                         // one line for the user
   std::optional<TrajectoryDocument> document;  // set when there is something to write
+  /// A failed solve's last iterate, when Ipopt returned one: marked "failed" (never a plan:
+  /// verify refuses it), with the most violated constraints (failed_violations, also in it).
+  std::optional<TrajectoryDocument> failed_document;
+  struct Violation {
+    std::string constraint;
+    double excess = 0.0;  // g - limit > 0, the constraint's units
+    double s = 0.0, t = 0.0;
+  };
+  std::vector<Violation> failed_violations;  // the five largest, relative to max(1, |limit|)
   SolveOutcome solve;
   std::optional<SolveOutcome> classical_start;  // solver.start: classical, for a safe solve
   NlpCounters counters;
@@ -71,5 +80,12 @@ nlohmann::ordered_json safe_discretisation_json(const Discretisation& d);
 /// Writes result.document to PATH atomically, with the URDF path made relative to PATH's
 /// directory. Throws UserError when there is no document or it cannot be written.
 void write_plan(const std::string& path, const PlanResult& result);
+
+/// Where a failed solve's best point goes for the output path PATH: TRAJ.json -> TRAJ.failed.json
+/// (PATH.failed.json when PATH does not end in .json).
+std::string failed_plan_path(const std::string& path);
+
+/// Writes result.failed_document to failed_plan_path(PATH).
+void write_failed_plan(const std::string& path, const PlanResult& result);
 
 }  // namespace safemotion::planner

@@ -81,7 +81,14 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
         << format("%.3f", r.classical_start->seconds) << " s"
         << (r.classical_start->converged ? "" : " (not used: the safe solve starts from the guess)")
         << "\n";
-  if (!r.document) return out.str();
+  if (!r.document) {
+    if (!r.failed_violations.empty())
+      out << "  violated    at the solver's last point (dense check):\n";
+    for (const PlanResult::Violation& v : r.failed_violations)
+      out << "              " << v.constraint << " by " << format("%.4g", v.excess)
+          << " at s = " << format("%.4f", v.s) << " (t = " << format("%.4g", v.t) << " s)\n";
+    return out.str();
+  }
   if (problem.cyclic != CyclicMode::None)
     out << "  mirror      " << mirror_line(problem, *r.document) << "\n";
   const Trajectory& t = r.document->trajectory;

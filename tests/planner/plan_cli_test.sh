@@ -3,7 +3,8 @@
 #   - a malformed problem file, a problem whose URDF is missing or does not parse, a bad flag:
 #     exit 2, the message names the file and the key, and no output file appears;
 #   - impossible bounds (a step shorter than the velocity limits allow): the solver's status,
-#     exit 1, and an output file already there is left exactly as it was.
+#     exit 1, the most violated rows at its last point, that point in OUT.failed.json (which
+#     verify refuses as not a plan), and an output file already there is left exactly as it was.
 #   plan_cli_test.sh SAFEPLAN SOURCE_DIR
 set -u
 safeplan=$1
@@ -68,10 +69,13 @@ sed -e "s|^duration: .*|duration: [0.01, 0.011]|" \
   -e "s|max_iterations: .*|max_iterations: 40|" \
   "$src/models/hoap3/step5cm.yaml" >"$work/impossible.yaml"
 echo "precious" >"$work/d.json"
-expect impossible 1 "no trajectory" "nothing written" -- \
+expect impossible 1 "no trajectory" "no plan written" "d.failed.json" "violated" "by" -- \
   plan "$work/impossible.yaml" --method classical -o "$work/d.json"
 [ "$(cat "$work/d.json")" = precious ] || fail "impossible: the existing output was overwritten"
 [ -z "$(find "$work" -name 'd.json?*')" ] || fail "impossible: a temporary file was left behind"
+# The solver's last point is there to inspect, and verify never takes it for a plan.
+grep -q '"failed"' "$work/d.failed.json" || fail "impossible: no d.failed.json marked failed"
+expect impossible_verify 1 "not a plan" -- verify "$work/d.failed.json"
 
 # A mirrored step on a chain whose sided joints have no partner on it (the left leg only, up to
 # the pelvis): they would mirror themselves, silently: exit 2, naming them.
