@@ -1,5 +1,6 @@
 #include "runtime/planner/boundary.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "frontend/errors.hpp"
+#include "frontend/name_suggestions.hpp"
 #include "runtime/bound/constraints.hpp"
 
 namespace safemotion::planner {
@@ -141,6 +143,38 @@ bool pure_pitch(const Model& model, const KernelSet& k) {
     if (off > kSymmetryTolerance) return false;
   }
   return true;
+}
+
+/// TARGET's joint positions as equalities q_joint(S) = value, in name order. Throws UserError for
+/// a name that is not a moving joint of the chain (with the nearest ones) or a value outside its
+/// range.
+void append_joint_equalities(const Problem& problem, const Model& model, const PoseTarget& target,
+                             const std::string& end, double s, std::vector<PoseEquality>& out) {
+  const std::vector<std::string> names = joint_names(model);
+  for (const auto& [name, value] : target.joints) {
+    const std::string key = "boundary." + end + ".joints." + name;
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
+      std::string near;
+      for (const std::string& n : nearest_names(name, names, 3))
+        near += (near.empty() ? "" : ", ") + n;
+      throw UserError(describe(problem.source, key, "a moving joint of the chain", "'" + name + "'",
+                               "the nearest are " + near));
+    }
+    const int j = static_cast<int>(it - names.begin());
+    const JointLimits& l = model.joints[static_cast<size_t>(j)].limits;
+    if (!std::isfinite(value) || (l.has_position && !(l.lower <= value && value <= l.upper)))
+      throw UserError(describe(
+          problem.source, key,
+          "a position within the joint's range [" + number(l.lower) + ", " + number(l.upper) + "]",
+          number(value)));
+    PoseEquality eq;
+    eq.name = end + ".joints." + name;
+    eq.s = s;
+    eq.target = value;
+    eq.joint = j;
+    out.push_back(eq);
+  }
 }
 
 }  // namespace
@@ -305,6 +339,7 @@ BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, c
     }
   }
   out.equalities = candidates[0];
+  append_joint_equalities(problem, model, problem.start, "start", 0.0, out.equalities);
 
   // The end pose the cyclic condition implies, when the start pose is fully given.
   std::optional<Pose> implied;
@@ -356,6 +391,14 @@ BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, c
     }
     out.equalities.push_back(eq);
   }
+  if (problem.cyclic != CyclicMode::None && !problem.end.joints.empty())
+    throw UserError(
+        describe(problem.source, "boundary.end.joints",
+                 "no end joint positions under the " + std::string(cyclic_name(problem.cyclic)) +
+                     " condition",
+                 std::to_string(problem.end.joints.size()) + " given",
+                 "the end posture is the start's mirror image: give start.joints only"));
+  append_joint_equalities(problem, model, problem.end, "end", 1.0, out.equalities);
   out.end_implied = dropped > 0 && dropped == static_cast<int>(candidates[1].size());
   return out;
 }

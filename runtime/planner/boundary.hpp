@@ -39,10 +39,11 @@ bool is_angle(PoseComponent c);
 
 /// One equality: COMPONENT of the tip pose at s (0 or 1) equals TARGET.
 struct PoseEquality {
-  std::string name;  // "start.x", "end.pitch", ...
+  std::string name;  // "start.x", "end.pitch", "start.joints.NAME", ...
   double s = 0.0;
   PoseComponent component = PoseComponent::X;
   double target = 0.0;
+  int joint = -1;  // >= 0: q_joint(s) = target (boundary.start.joints), not a pose component
 };
 
 /// The value of a pose component from the kernel outputs OUT (layout L), and, when GRAD is not

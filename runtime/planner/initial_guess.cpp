@@ -106,6 +106,12 @@ class PostureProjection {
     k_.jacobian(in.data(), out.data(), jac.data());
     int row = 0;
     for (const PoseEquality& e : start_) {
+      if (e.joint >= 0) {
+        r[static_cast<size_t>(row)] = c[static_cast<size_t>(e.joint)] - e.target;
+        j[static_cast<size_t>(row * nj + e.joint)] = 1.0;
+        ++row;
+        continue;
+      }
       r[static_cast<size_t>(row)] = pose_residual(
           e.component,
           pose_component(e.component, spec_.planar_pitch, k_.layout, out.data(), dout.data()),

@@ -132,7 +132,8 @@ void PlannerNlp::build_structure() {
   };
   std::vector<int> pose_signals;
   for (int o = l.tip_position; o < l.tip_rotation + 9; ++o) pose_signals.push_back(3 * n + o);
-  for (const PoseEquality& e : spec_.equalities) emit(row_columns(pose_signals, e.s, e.s));
+  for (const PoseEquality& e : spec_.equalities)
+    emit(e.joint >= 0 ? row_columns({e.joint}, e.s, e.s) : row_columns(pose_signals, e.s, e.s));
   for (const InequalityRow& r : rows_) {
     std::vector<int> signals;
     for (const auto& [k, w] : spec_.constraints[static_cast<size_t>(r.constraint)].g.terms)
@@ -226,6 +227,10 @@ void PlannerNlp::point(const Trajectory& t, double s, bool gradients, Point& out
 
 double PlannerNlp::equality_value(const PoseEquality& eq, const Point& p, double* grad_out) const {
   const int nin = kernels_.inputs(), nv = num_variables();
+  if (eq.joint >= 0) {
+    if (grad_out) std::copy_n(p.dsignals.data() + static_cast<size_t>(eq.joint * nv), nv, grad_out);
+    return p.signals[static_cast<size_t>(eq.joint)] - eq.target;
+  }
   std::vector<double> dout(grad_out ? static_cast<size_t>(kernels_.outputs()) : 0);
   const double value = pose_component(eq.component, spec_.planar_pitch, kernels_.layout,
                                       p.signals.data() + nin, grad_out ? dout.data() : nullptr);

@@ -73,6 +73,7 @@ Json target_json(const PoseTarget& t) {
   if (t.roll) j["roll"] = *t.roll;
   if (t.pitch) j["pitch"] = *t.pitch;
   if (t.yaw) j["yaw"] = *t.yaw;
+  if (!t.joints.empty()) j["joints"] = t.joints;
   return j;
 }
 
@@ -411,6 +412,16 @@ PoseTarget pose_target_from_json(const Json& problem, const char* key, const std
   t.roll = optional_number(v, "roll", source, k);
   t.pitch = optional_number(v, "pitch", source, k);
   t.yaw = optional_number(v, "yaw", source, k);
+  if (v.contains("joints")) {
+    const Json& joints = v["joints"];
+    if (!joints.is_object())
+      throw UserError(
+          describe(source, k + ".joints", "an object {JOINT: POSITION}", joints.dump()));
+    for (const auto& [name, value] : joints.items())
+      if (const std::optional<double> x =
+              optional_number(joints, name.c_str(), source, k + ".joints"))
+        t.joints[name] = *x;
+  }
   return t;
 }
 

@@ -18,6 +18,7 @@ namespace safemotion {
 /// radians: roll, pitch, yaw of the tip rotation R = Rz(yaw) Ry(pitch) Rx(roll).
 struct PoseTarget {
   std::optional<double> x, y, z, roll, pitch, yaw;
+  std::map<std::string, double> joints;  // joint name -> position (rad or m) at that end
 };
 
 /// Overrides of a joint's URDF limits (unset fields keep the URDF's).

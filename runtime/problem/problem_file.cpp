@@ -377,9 +377,14 @@ void parse_trajectory(const Reader& r, const Value& v, Problem& p) {
 }
 
 PoseTarget parse_pose(const Reader& r, const Value& v) {
-  const Block b(r, v, {"x", "y", "z", "roll", "pitch", "yaw"},
-                "a mapping of tip pose components (x, y, z, roll, pitch, yaw)");
+  const Block b(r, v, {"x", "y", "z", "roll", "pitch", "yaw", "joints"},
+                "a mapping of tip pose components (x, y, z, roll, pitch, yaw) and joints");
   PoseTarget pose;
+  if (const Value* j = b.find("joints")) {
+    const Block joints(r, *j, {}, "a mapping from joint names to positions (rad, or m)");
+    for (std::size_t i = 0; i < joints.entries().size(); ++i)
+      pose.joints[joints.name(i)] = r.number(joints.entries()[i]);
+  }
   const std::pair<const char*, std::optional<double> PoseTarget::*> fields[] = {
       {"x", &PoseTarget::x},       {"y", &PoseTarget::y},         {"z", &PoseTarget::z},
       {"roll", &PoseTarget::roll}, {"pitch", &PoseTarget::pitch}, {"yaw", &PoseTarget::yaw}};

@@ -34,6 +34,8 @@
 //                                               every corner within 1e-5 m of the clearance
 //   POLYGON         [[x, y], [x, y], [x, y], ...]  convex, at least 3 corners, metres
 //   clearance:      NUMBER                      minimum tip height, metres
+//   boundary.start.joints / boundary.end.joints: { JOINT: POSITION, ... }  joint positions (rad,
+//                                               or m) at that end, equalities like the pose's
 //   cost:           time | energy
 //   discretisation: { method: classical | safe, grid: >= 2, intervals: >= 1, splits: >= 1,
 //                     form: natural | centered | taylor, order: 1..4, tol: >= 0 }

@@ -3,6 +3,8 @@
 #   - models/test/arm3d_reach.yaml, a fixed-base 3-D arm, with ARM_PLANNER (the arm's
 #     ahead-of-time planner, tests/aot: compiling its kernels just in time takes over a minute):
 #     the safe time-minimum plan is certified and `safeplan verify` agrees;
+#   - models/test/arm3d_reach_rest.yaml, the same reach from rest to rest with the base joint's
+#     start posture given: certified, verified (with its rest condition), j1 = 0.12 at s = 0;
 #   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D physical step (ZMP in the sole polygon,
 #     friction pyramid, swing-sole clearance, lift and flat ends): one iteration is exit 1 with
 #     max_iterations and no file; the full solve (about 10 s) is certified, and verify agrees.
@@ -22,6 +24,16 @@ elif ! grep -q "certified   yes" "$work/out"; then
   echo "FAIL: arm3d_reach is not certified"; cat "$work/out"; status=1
 elif ! "$arm_planner" verify "$work/reach.json" >"$work/verify.json"; then
   echo "FAIL: safeplan verify rejects arm3d_reach's plan"; cat "$work/verify.json"; status=1
+fi
+
+if ! "$arm_planner" plan "$src/models/test/arm3d_reach_rest.yaml" -o "$work/rest.json" >"$work/out" 2>&1; then
+  echo "FAIL: arm3d_reach_rest did not plan"; cat "$work/out"; status=1
+elif ! "$arm_planner" verify "$work/rest.json" >"$work/verify_rest.json" 2>/dev/null; then
+  echo "FAIL: safeplan verify rejects arm3d_reach_rest's plan"; status=1
+elif ! grep -q '"rest_velocity"' "$work/verify_rest.json"; then
+  echo "FAIL: arm3d_reach_rest: verify did not check the rest condition"; status=1
+elif ! "$arm_planner" eval "$work/rest.json" --s 0 | grep -A1 '"q": \[' | grep -q '^ *0.12,$'; then
+  echo "FAIL: arm3d_reach_rest: j1 does not start at 0.12"; status=1
 fi
 
 "$safeplan" plan "$src/models/hoap3/step5cm_3d.yaml" --max-iter 1 -o "$work/step3d.json" \

@@ -2,6 +2,7 @@
 // rank of the equality Jacobian, the boundary choice, and the limit overrides.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -209,6 +210,29 @@ TEST(Nlp, PeriodicAndRestJacobiansMatchFiniteDifferences) {
     EXPECT_EQ(b->nlp->num_variables(), b->nlp->map().num_parameters());
     expect_jacobian_matches(*b);
   }
+}
+
+TEST(Nlp, JointPostureEqualitiesAndTheirJacobianMatchFiniteDifferences) {
+  Problem p = step_problem(MethodKind::Classical, CostKind::Time);
+  p.control_points = 6;
+  p.cyclic = CyclicMode::None;
+  p.rest_order = 1;
+  p.discretisation.grid = 9;
+  p.start.joints = {{"l_knee", 0.3}};
+  p.end.joints = {{"r_knee", 0.2}};
+  auto b = build(p);
+  std::vector<std::string> names;
+  for (const PoseEquality& e : b->boundary.equalities) names.push_back(e.name);
+  EXPECT_NE(std::find(names.begin(), names.end(), "start.joints.l_knee"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "end.joints.r_knee"), names.end());
+  expect_jacobian_matches(*b);
+  // The initial guess's start posture meets the start joint exactly.
+  const std::vector<double> x = initial_guess(*b->nlp, b->model, p, 3);
+  EXPECT_NEAR(b->nlp->trajectory(x.data()).sample(0.0).q[1], 0.3, 1e-12);
+  p.start.joints = {{"l_kne", 0.3}};
+  EXPECT_THROW(build(p), UserError);
+  p.start.joints = {{"l_knee", 9.0}};  // outside the knee's range
+  EXPECT_THROW(build(p), UserError);
 }
 
 TEST(Nlp, InstantRowsComeLastOneEachAndTheirJacobianMatchesFiniteDifferences) {

@@ -109,6 +109,13 @@ TEST(ProblemFile, ShippedPhysicalStep) {
   EXPECT_EQ(p.solver.stall_hover, 1e-4);
 }
 
+TEST(ProblemFile, JointPositionsAtTheEnds) {
+  const Problem p = parse_text(std::string(kModel) +
+                               "boundary: {start: {x: 0.1, joints: {l_knee: 0.3, r_knee: 0.2}}}");
+  EXPECT_EQ(p.start.joints, (std::map<std::string, double>{{"l_knee", 0.3}, {"r_knee", 0.2}}));
+  EXPECT_TRUE(p.end.joints.empty());
+}
+
 TEST(ProblemFile, OnlyTheModelIsRequiredAndTheRestDefaults) {
   const Problem p = parse_text(kModel);
   const Problem defaults;
