@@ -109,6 +109,11 @@ MirrorPairing pair_mirror_joints(const std::vector<std::string>& joints,
     p.partner[i] = it->second;
     p.how[i] = "name";
   }
+  for (size_t i = 0; i < joints.size(); ++i)
+    if (p.partner[static_cast<size_t>(p.partner[i])] != static_cast<int>(i))
+      throw std::invalid_argument("mirror: the names pair '" + joints[i] + "' with '" +
+                                  joints[static_cast<size_t>(p.partner[i])] +
+                                  "', which pairs with another joint: give a mirror map");
   return p;
 }
 

@@ -58,13 +58,26 @@ class CapturedConsole : public console_bridge::OutputHandler {
   std::vector<std::string> errors_, warnings_;
 };
 
+/// True when XML has a <xacro:...> element outside its comments.
+bool has_xacro_element(const std::string& xml) {
+  for (size_t at = 0; at < xml.size();) {
+    const size_t element = xml.find("<xacro:", at), comment = xml.find("<!--", at);
+    if (element == std::string::npos) return false;
+    if (comment == std::string::npos || element < comment) return true;
+    const size_t end = xml.find("-->", comment + 4);
+    if (end == std::string::npos) return false;
+    at = end + 3;
+  }
+  return false;
+}
+
 }  // namespace
 
 LoadedUrdf load_urdf_string(const std::string& xml, const std::string& path) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
     throw UserError(describe(path, "file", "a URDF document", "an empty file"));
-  // xacro's output may keep the xmlns:xacro declaration, never a xacro element.
-  if (xml.find("<xacro:") != std::string::npos)
+  // xacro's output may keep the xmlns:xacro declaration, never a xacro element (outside comments).
+  if (has_xacro_element(xml))
     throw UserError(describe(path, "file", "a URDF document", "a xacro file (<xacro:...> elements)",
                              "expand it first: xacro " + path + " > robot.urdf"));
   LoadedUrdf out;

@@ -311,6 +311,17 @@ BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, c
   };
   const Wanted ends[2] = {{"start", &problem.start, 0.0}, {"end", &problem.end, 1.0}};
   std::vector<PoseEquality> candidates[2];
+  const double clearance_scale = std::fmax(1.0, std::fabs(problem.swing_clearance) + kFlatBand);
+  const bool any_flat =
+      swing_sole_flat(problem, problem.start) || swing_sole_flat(problem, problem.end);
+  if (any_flat && 2.0 * problem.solver.margin * clearance_scale >= kFlatBand)
+    throw UserError(describe(problem.source, "solver.margin",
+                             "a margin below " + number(0.5 * kFlatBand) +
+                                 " for a swing sole flat on the ground at an end",
+                             number(problem.solver.margin),
+                             "the clearance and flat-end rows, each tightened by the margin, leave "
+                             "no height in the " +
+                                 number(kFlatBand) + " m band"));
   for (int e = 0; e < 2; ++e) {
     const bool flat = swing_sole_flat(problem, *ends[e].target);
     for (PoseComponent c : kAll) {

@@ -58,6 +58,16 @@ std::vector<int> file_mirror_permutation(const std::vector<std::string>& joints,
   }
 }
 
+std::vector<int> trusted_mirror_permutation(const std::vector<std::string>& joints,
+                                            const Problem& trusted) {
+  try {
+    return mirror_permutation(joints, trusted.mirror);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(
+        describe(trusted.source, "mirror", "pairs of the trajectory's joints", e.what()));
+  }
+}
+
 }  // namespace
 
 double end_derivative(const Trajectory& trajectory, int joint, int order, bool at_end) {
@@ -89,7 +99,10 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
   const bool rest_acceleration = flag(problem, "rest_acceleration", source);
 
   const Trajectory& t = doc.trajectory;
-  const std::vector<int> mirror = file_mirror_permutation(doc.model.joints, problem, source);
+  // A problem file the user trusts states the pairing too: its map, not the file's.
+  const std::vector<int> mirror = trusted
+                                      ? trusted_mirror_permutation(doc.model.joints, *trusted)
+                                      : file_mirror_permutation(doc.model.joints, problem, source);
   const double T = t.duration();
   const int n = t.basis().num_control_points();
   double position = 0.0, velocity = 0.0, still = 0.0, acceleration = 0.0;

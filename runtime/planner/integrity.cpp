@@ -223,12 +223,19 @@ Json coverage_json(const std::vector<Constraint>& checked, const Model& model,
     no.push_back("contact not checked: the file has no zmp bound, sole or friction");
   family("friction_", "contact: Coulomb friction", "the file gives no contact.friction");
   family("swing_clearance", "swing sole corners above the ground", "the file gives no swing.sole");
-  family("swing_lift", "swing sole lifted (every corner, at one instant)",
+  std::string lift_at;
+  for (const Constraint& c : checked)
+    if (c.at && c.name.rfind("swing_lift", 0) == 0) lift_at = Json(*c.at).dump();
+  family("swing_lift", "swing sole lifted (every corner, at s = " + lift_at + ")",
          "the file gives no swing.lift");
   const int flat = rows("swing_flat_start") + rows("swing_flat_end");
   if (flat > 0)
     yes.push_back("swing sole flat on the ground at the ends, within " + Json(kFlatBand).dump() +
                   " m (" + std::to_string(flat) + " rows)");
+  else if (rows("swing_clearance") > 0)
+    no.push_back(
+        "swing sole flat on the ground at the ends not checked: the file states neither "
+        "end flat (swing.flat)");
   if (rows("clearance") > 0) yes.push_back("swing tip origin clearance (1 row)");
   return {{"checked", yes}, {"not_checked", no}};
 }

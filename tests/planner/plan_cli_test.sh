@@ -89,6 +89,11 @@ expect unpaired 2 "trajectory.cyclic" "l_knee (no r_knee)" "mirror: {JOINT: JOIN
 { cat "$work/unpaired.yaml"; echo "mirror: {l_knee: r_elbow}"; } >"$work/bad_map.yaml"
 expect bad_map 2 "mirror" "r_elbow" -- plan "$work/bad_map.yaml" -o "$work/g.json"
 
+# A planning margin that leaves no height in the flat-end band: refused before solving.
+sed -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" -e "s|  margin: 1.0e-6|  margin: 1.0e-5|" \
+  "$src/models/hoap3/step5cm_physical.yaml" >"$work/margin.yaml"
+expect margin_flat 2 "solver.margin" "flat on the ground" -- plan "$work/margin.yaml" -o "$work/m.json"
+
 # Legs that are not exact mirrors (the right shank 0.2 mm, then 5 mm longer, as real robots'
 # legs differ): within mirror_tolerance (1 mm) the mirrored step plans; beyond it, exit 2.
 for mm in 0.2 5; do
