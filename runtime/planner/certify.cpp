@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "runtime/bound/trajectory_report.hpp"
@@ -37,13 +38,22 @@ std::vector<Affine> functions(const std::vector<Constraint>& constraints,
   return gs;
 }
 
-/// A guaranteed upper bound of an instant constraint's g at its instant: the natural interval
-/// extension over the one-point interval [at, at] (its width is the rounding only).
-double instant_bound(IntervalBounder& bounder, const Constraint& c) {
+/// Guaranteed upper bounds of the instant constraints' g at their instants (constraint index ->
+/// bound): the natural interval extension over each one-point interval [at, at] (its width is
+/// the rounding only), one evaluation per distinct instant.
+std::map<size_t, double> instant_bounds(IntervalBounder& bounder,
+                                        const std::vector<Constraint>& constraints) {
+  std::map<double, std::vector<size_t>> by_instant;
+  for (size_t c : instant_rows(constraints)) by_instant[*constraints[c].at].push_back(c);
   BoundSettings point;
   point.form = Form::Natural;
   point.splits = 1;
-  return bounder.uniform({c.g}, *c.at, *c.at, point)[0].enclosure.hi;
+  std::map<size_t, double> out;
+  for (const auto& [at, rows] : by_instant) {
+    const std::vector<Bound> b = bounder.uniform(functions(constraints, rows), at, at, point);
+    for (size_t i = 0; i < rows.size(); ++i) out[rows[i]] = b[i].enclosure.hi;
+  }
+  return out;
 }
 
 std::string where(const CertificateEntry& e, int intervals) {
@@ -89,9 +99,9 @@ Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
         c.entries.push_back(
             {static_cast<int>(whole[g]), k, s0, s1, upper[g], constraints[whole[g]].limit});
     }
-    for (size_t i : instant_rows(constraints))
-      c.entries.push_back({static_cast<int>(i), -1, *constraints[i].at, *constraints[i].at,
-                           instant_bound(bounder, constraints[i]), constraints[i].limit});
+    for (const auto& [i, bound] : instant_bounds(bounder, constraints))
+      c.entries.push_back({static_cast<int>(i), -1, *constraints[i].at, *constraints[i].at, bound,
+                           constraints[i].limit});
     c.evaluations = bounder.evaluations();
     int failed = 0;
     const CertificateEntry* worst = nullptr;
@@ -122,7 +132,8 @@ Certificate certify(const KernelSet& kernels, const Trajectory& trajectory,
 }
 
 DenseCheck dense_check(const KernelSet& kernels, const Trajectory& trajectory,
-                       const std::vector<Constraint>& constraints, int samples) {
+                       const std::vector<Constraint>& constraints, int samples,
+                       const SampleObserver& observe) {
   const auto start = Clock::now();
   DenseCheck d;
   d.samples = std::max(samples, 2);
@@ -133,6 +144,7 @@ DenseCheck dense_check(const KernelSet& kernels, const Trajectory& trajectory,
   for (int i = 0; i < d.samples; ++i) {
     const double s = split_point(0.0, 1.0, i, d.samples - 1);
     point_signals(kernels, trajectory, s, x, v);
+    if (observe) observe(s, v);
     for (size_t c : whole) {
       const double g = evaluate_affine(constraints[c].g, v);
       if (g > d.items[c].worst || std::isnan(g)) {
@@ -165,7 +177,7 @@ FineBounds fine_bounds(const KernelSet& kernels, const Trajectory& trajectory,
   const std::vector<Bound> b = bounder.uniform(gs, 0.0, 1.0, f.settings);
   std::vector<double> upper(constraints.size());
   for (size_t w = 0; w < whole.size(); ++w) upper[whole[w]] = b[w].enclosure.hi;
-  for (size_t c : instant_rows(constraints)) upper[c] = instant_bound(bounder, constraints[c]);
+  for (const auto& [c, bound] : instant_bounds(bounder, constraints)) upper[c] = bound;
   f.certified = true;
   for (size_t c = 0; c < constraints.size(); ++c) {
     FineBounds::Item item;

@@ -16,6 +16,7 @@
 //    trajectory is what its "problem" block's cyclic and rest conditions say (continuity.hpp).
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -66,8 +67,13 @@ struct DenseCheck {
   double seconds = 0.0;
 };
 
+/// Called with each sample's s and signals (piece_enclosure.hpp layout), for what else a caller
+/// wants from the same pass.
+using SampleObserver = std::function<void(double s, const std::vector<double>& signals)>;
+
 DenseCheck dense_check(const KernelSet& kernels, const Trajectory& trajectory,
-                       const std::vector<Constraint>& constraints, int samples);
+                       const std::vector<Constraint>& constraints, int samples,
+                       const SampleObserver& observe = {});
 
 struct FineSettings {
   int splits = 1024;            // uniform sub-intervals of [0, 1]

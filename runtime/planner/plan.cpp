@@ -189,8 +189,10 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
 
   const Trajectory trajectory = nlp.trajectory(r.solve.x.data());
   r.certificate = certify(kernels, trajectory, r.constraints, problem.discretisation);
-  r.dense = dense_check(kernels, trajectory, r.constraints, options.dense_samples);
-  r.figures = step_figures(mk.model, kernels, trajectory, r.constraints, options.dense_samples);
+  StepFigureSampler sampler(mk.model, kernels, r.constraints);
+  r.dense =
+      dense_check(kernels, trajectory, r.constraints, options.dense_samples, sampler.observer());
+  r.figures = sampler.finish(trajectory);
   r.certified = r.certificate->certified;
   const bool safe = problem.discretisation.method == MethodKind::Safe;
   if (safe && !r.certified) {

@@ -27,48 +27,52 @@ std::string format(const char* spec, double v) {
 
 Json at_json(const StepFigures::At& a) { return {{"value", a.value}, {"s", a.s}}; }
 
+/// The lowest corner height among CORNERS (rows g = -height) at signals V.
+double lowest(const std::vector<const Constraint*>& corners, const std::vector<double>& v) {
+  double h = INFINITY;
+  for (const Constraint* c : corners) h = std::min(h, -evaluate_affine(c->g, v));
+  return h;
+}
+
 }  // namespace
 
-StepFigures step_figures(const Model& model, const KernelSet& kernels, const Trajectory& trajectory,
-                         const std::vector<Constraint>& constraints, int samples) {
-  StepFigures f;
-  f.weight = model.total_mass() * model.gravity;
-  const int n = kernels.joints;
+StepFigureSampler::StepFigureSampler(const Model& model, const KernelSet& kernels,
+                                     const std::vector<Constraint>& constraints)
+    : kernels_(kernels) {
+  f_.weight = model.total_mass() * model.gravity;
   const OutputLayout& l = kernels.layout;
-  const int fx = signal_output(n, l.base_wrench), fy = fx + 1, fz = fx + 2;
-  const bool planar = l.zmp_count < 2;
-  f.planar = planar;
-  bool contact = false, friction = false;
-  std::vector<const Constraint*> corners, lifts;
+  fx_ = signal_output(kernels.joints, l.base_wrench);
+  fy_ = fx_ + 1;
+  fz_ = fx_ + 2;
+  f_.planar = l.zmp_count < 2;
   for (const Constraint& c : constraints) {
-    contact = contact || c.name == "normal_force_min";
-    friction = friction || starts_with(c.name, "friction_");
-    if (starts_with(c.name, "swing_clearance[")) corners.push_back(&c);
-    if (starts_with(c.name, "swing_lift[")) lifts.push_back(&c);
+    contact_ = contact_ || c.name == "normal_force_min";
+    friction_ = friction_ || starts_with(c.name, "friction_");
+    if (starts_with(c.name, "swing_clearance[")) corners_.push_back(&c);
+    if (starts_with(c.name, "swing_lift[")) lifts_.push_back(&c);
   }
-  TrajectorySample x;
-  std::vector<double> v;
-  const int count = std::max(samples, 2);
-  for (int i = 0; i < count; ++i) {
-    const double s = split_point(0.0, 1.0, i, count - 1);
-    point_signals(kernels, trajectory, s, x, v);
-    if (contact) keep(f.min_normal_force, v[fz], s, false);
-    if (friction) {
-      const double t = planar ? std::fabs(v[fx]) : std::max(std::fabs(v[fx]), std::fabs(v[fy]));
-      keep(f.max_friction_ratio, t / v[fz], s, true);
-    }
-    if (corners.empty()) continue;
-    double lowest = INFINITY;
-    for (const Constraint* c : corners) lowest = std::min(lowest, -evaluate_affine(c->g, v));
-    keep(f.lowest_corner, lowest, s, false);
-    keep(f.highest_lift, lowest, s, true);
+}
+
+void StepFigureSampler::add(double s, const std::vector<double>& v) {
+  if (contact_) keep(f_.min_normal_force, v[fz_], s, false);
+  if (friction_) {
+    const double t = f_.planar ? std::fabs(v[fx_]) : std::max(std::fabs(v[fx_]), std::fabs(v[fy_]));
+    keep(f_.max_friction_ratio, t / v[fz_], s, true);
   }
-  if (!lifts.empty()) {
-    const double s = *lifts.front()->at;
-    point_signals(kernels, trajectory, s, x, v);
-    double lowest = INFINITY;
-    for (const Constraint* c : lifts) lowest = std::min(lowest, -evaluate_affine(c->g, v));
-    f.lift_at_instant = StepFigures::At{lowest, s};
+  if (corners_.empty()) return;
+  const double h = lowest(corners_, v);
+  keep(f_.lowest_corner, h, s, false);
+  keep(f_.highest_lift, h, s, true);
+}
+
+StepFigures StepFigureSampler::finish(const Trajectory& trajectory) const {
+  StepFigures f = f_;
+  if (!lifts_.empty()) {
+    const double s = *lifts_.front()->at;
+    TrajectorySample x;
+    std::vector<double> v;
+    point_signals(kernels_, trajectory, s, x, v);
+    f.lift_at_instant = StepFigures::At{lowest(lifts_, v), s};
   }
   return f;
 }

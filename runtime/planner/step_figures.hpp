@@ -4,7 +4,7 @@
 // |f_x| / f_z (3-D: max(|f_x|, |f_y|) / f_z, the friction pyramid's measure), the lowest
 // swing-sole corner over the whole motion, and how high the lowest
 // corner gets (its highest point, and its height at the lift instant when a lift is asked).
-// Sampled at the same N points as the dense check (ends included).
+// Taken from the dense check's samples (StepFigureSampler::observer), ends included.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -15,6 +15,7 @@
 #include "frontend/model.hpp"
 #include "runtime/bound/constraints.hpp"
 #include "runtime/kernels/kernel_set.hpp"
+#include "runtime/planner/certify.hpp"
 #include "runtime/trajectory/trajectory.hpp"
 
 namespace safemotion::planner {
@@ -33,10 +34,27 @@ struct StepFigures {
   std::optional<At> lift_at_instant;     // the lowest corner at the lift instant (swing.lift)
 };
 
-/// The figures for TRAJECTORY, from the rows CONSTRAINTS has (contact rows give the force
-/// figures, swing_clearance rows the corner heights, swing_lift rows the lift instant).
-StepFigures step_figures(const Model& model, const KernelSet& kernels, const Trajectory& trajectory,
-                         const std::vector<Constraint>& constraints, int samples);
+/// Collects the figures from samples of a trajectory, using the rows CONSTRAINTS has (contact
+/// rows give the force figures, swing_clearance rows the corner heights, swing_lift rows the
+/// lift instant). Feed it the dense check's pass: dense_check(..., sampler.observer()).
+class StepFigureSampler {
+ public:
+  StepFigureSampler(const Model& model, const KernelSet& kernels,
+                    const std::vector<Constraint>& constraints);
+  void add(double s, const std::vector<double>& signals);
+  SampleObserver observer() {
+    return [this](double s, const std::vector<double>& v) { add(s, v); };
+  }
+  /// The figures of the samples added, with the lift instant evaluated on TRAJECTORY.
+  StepFigures finish(const Trajectory& trajectory) const;
+
+ private:
+  const KernelSet& kernels_;
+  int fx_ = 0, fy_ = 0, fz_ = 0;
+  bool contact_ = false, friction_ = false;
+  std::vector<const Constraint*> corners_, lifts_;
+  StepFigures f_;
+};
 
 nlohmann::ordered_json step_figures_json(const StepFigures& f);
 

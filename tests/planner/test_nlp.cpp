@@ -212,12 +212,18 @@ TEST(Nlp, PeriodicAndRestJacobiansMatchFiniteDifferences) {
   }
 }
 
-TEST(Nlp, JointPostureEqualitiesAndTheirJacobianMatchFiniteDifferences) {
+/// The step without a cyclic condition, at rest at both ends, on a 9-point classical grid.
+Problem rest_to_rest(int control_points) {
   Problem p = step_problem(MethodKind::Classical, CostKind::Time);
-  p.control_points = 6;
+  p.control_points = control_points;
   p.cyclic = CyclicMode::None;
   p.rest_order = 1;
   p.discretisation.grid = 9;
+  return p;
+}
+
+TEST(Nlp, JointPostureEqualitiesAndTheirJacobianMatchFiniteDifferences) {
+  Problem p = rest_to_rest(6);
   p.start.joints = {{"l_knee", 0.3}};
   p.end.joints = {{"r_knee", 0.2}};
   auto b = build(p);
@@ -238,11 +244,7 @@ TEST(Nlp, JointPostureEqualitiesAndTheirJacobianMatchFiniteDifferences) {
 TEST(Nlp, InstantRowsComeLastOneEachAndTheirJacobianMatchesFiniteDifferences) {
   // The physical step's rows: swing-sole corners over the whole motion, flat at both ends and
   // lifted at s = 0.5 (instant rows), the flat ends replacing the z and pitch equalities.
-  Problem p = step_problem(MethodKind::Classical, CostKind::Time);
-  p.control_points = 7;
-  p.cyclic = CyclicMode::None;
-  p.rest_order = 1;
-  p.discretisation.grid = 9;
+  Problem p = rest_to_rest(7);
   p.swing_sole = {{-0.04, -0.0415}, {0.068, -0.0415}, {0.068, 0.0315}, {-0.04, 0.0315}};
   p.swing_lift = 0.015;
   auto b = build(p);
