@@ -54,7 +54,7 @@ Command add_multistart_command(CLI::App& app) {
             }
             const Problem p = f->problem.read();
             const ModelWithKernels mk =
-                load_model_with_kernels(p.model, ".", p.source, shipped_kernels());
+                load_model_with_kernels(p.model, ".", p.source, shipped_kernels(), kernel_needs(p));
             if (f->summary_only)
               return multistart::summarise_results_file(
                   o.results, o.resolution, multistart::multistart_settings(p, mk, o), std::cout);

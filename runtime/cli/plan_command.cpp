@@ -25,7 +25,8 @@ Command add_plan_command(CLI::App& app) {
             const Problem p = f->problem.read();
             Model chain = load_chain_model(p.model, ".", p.source);
             planner::problem_mirror_pairing(p, chain);  // refused before kernels are compiled
-            const ModelWithKernels mk = with_kernels(std::move(chain), p.source, shipped_kernels());
+            const ModelWithKernels mk =
+                with_kernels(std::move(chain), p.source, shipped_kernels(), kernel_needs(p));
             planner::PlanOptions options;
             options.verbose = f->verbose;
             const planner::PlanResult r = planner::plan(p, mk, options);

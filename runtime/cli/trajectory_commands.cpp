@@ -147,7 +147,8 @@ Command add_verify_command(CLI::App& app) {
                         << " from the URDF now): plan the motion again for this model\n";
               return 1;
             }
-            const ModelWithKernels mk = with_kernels(std::move(model), f->file, shipped_kernels());
+            const ModelWithKernels mk = with_kernels(std::move(model), f->file, shipped_kernels(),
+                                                     planner::verify_kernel_needs(doc));
             std::optional<Problem> trusted;
             if (!f->problem.empty()) trusted = read_problem_file(f->problem);
             const planner::Verification v = planner::verify_trajectory(

@@ -67,20 +67,24 @@ Model load_chain_model(const ModelReference& ref, const std::string& base_dir,
 
 ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::string& base_dir,
                                          const std::string& source,
-                                         const std::vector<KernelSet>& available) {
-  return with_kernels(load_chain_model(ref, base_dir, source), source, available);
+                                         const std::vector<KernelSet>& available,
+                                         const KernelNeeds& needs) {
+  return with_kernels(load_chain_model(ref, base_dir, source), source, available, needs);
 }
 
 ModelWithKernels with_kernels(Model model, const std::string& source,
-                              const std::vector<KernelSet>& available) {
+                              const std::vector<KernelSet>& available, const KernelNeeds& needs) {
   ModelWithKernels out;
   out.model = std::move(model);
   const KernelChoice choice = kernel_choice();
   const std::string text = codegen::canonical_model_text(out.model);
   const std::string hash = codegen::hash_text(text);
   if (choice != KernelChoice::provider_only) out.kernels = find_kernels(available, hash, text);
-  if (!out.kernels && choice != KernelChoice::linked_only && installed_provider)
-    out.kernels = installed_provider(out.model, source);
+  if (!out.kernels && choice != KernelChoice::linked_only && installed_provider) {
+    ProvidedKernels provided = installed_provider(out.model, source, needs);
+    out.kernels = provided.kernels;
+    out.origin = std::move(provided.origin);
+  }
   if (!out.kernels) {
     const std::string aot_hint = "build a planner for it with safemotion_add_planner (docs/AOT.md)";
     std::string got = "model hash " + hash + " (no shipped kernel set matches)";

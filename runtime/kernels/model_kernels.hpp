@@ -10,15 +10,40 @@
 
 namespace safemotion {
 
+/// What a command is going to call: a provider builds it before the command's clock starts
+/// (what is not asked for is still built on first use).
+struct KernelNeeds {
+  bool taylor = false;  // the centred or Taylor form
+};
+
+/// How a command obtained its kernels, so that compile time is reported apart from solve time.
+struct KernelOrigin {
+  bool linked = true;  // false: just in time
+  double seconds = 0;  // wall time this command spent obtaining them (0 when linked)
+  struct Part {
+    std::string name;  // "kernels" (values, Jacobian, interval) or "taylor"
+    bool from_cache = false;
+    double compile_seconds = 0, load_seconds = 0;
+  };
+  std::vector<Part> parts;  // the parts obtained by this command, just in time
+};
+
 struct ModelWithKernels {
   Model model;
   const KernelSet* kernels = nullptr;
+  KernelOrigin origin;
+};
+
+struct ProvidedKernels {
+  const KernelSet* kernels = nullptr;
+  KernelOrigin origin;
 };
 
 /// Compiles kernels for a model that no linked set matches (runtime/kernels/jit/ registers one, so
 /// the runtime does not depend on a compiler). Returns a set that lives as long as the process;
 /// throws UserError naming SOURCE when it cannot.
-using KernelProvider = const KernelSet* (*)(const Model& model, const std::string& source);
+using KernelProvider = ProvidedKernels (*)(const Model& model, const std::string& source,
+                                           const KernelNeeds& needs);
 
 /// Installs the fallback load_model_with_kernels uses (null removes it).
 void set_kernel_provider(KernelProvider provider);
@@ -31,7 +56,8 @@ void set_kernel_provider(KernelProvider provider);
 /// naming SOURCE when any step fails.
 ModelWithKernels load_model_with_kernels(const ModelReference& ref, const std::string& base_dir,
                                          const std::string& source,
-                                         const std::vector<KernelSet>& available);
+                                         const std::vector<KernelSet>& available,
+                                         const KernelNeeds& needs = {});
 
 /// The first half of load_model_with_kernels: the URDF loaded, the chain built and its joint
 /// names checked against the reference (cheap; no kernels looked up or compiled). A joint name
@@ -41,6 +67,7 @@ Model load_chain_model(const ModelReference& ref, const std::string& base_dir,
 
 /// The second half: the kernels for MODEL, linked (from AVAILABLE) or from the provider.
 ModelWithKernels with_kernels(Model model, const std::string& source,
-                              const std::vector<KernelSet>& available);
+                              const std::vector<KernelSet>& available,
+                              const KernelNeeds& needs = {});
 
 }  // namespace safemotion

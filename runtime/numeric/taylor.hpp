@@ -20,6 +20,12 @@
 #pragma clang fp contract(off)
 #endif
 
+// Every operation that loops over the coefficients stays a call. An emitted kernel applies
+// some 1,500 of them per instantiation; inlined, the optimiser spends tens of seconds on each
+// kernel (41 s at -O2 for the 12-joint HOAP-3 legs, 1.8 s with calls) and the code runs no
+// faster (docs/PERFORMANCE.md, "JIT"). The bits are the same either way: no contraction.
+#define SAFEMOTION_SERIES_OP [[gnu::noinline]]
+
 namespace safemotion::taylor {
 
 template <int K>
@@ -45,26 +51,26 @@ Series<K> constant(Interval c) {
 }
 
 template <int K>
-Series<K> operator+(const Series<K>& a, const Series<K>& b) {
+SAFEMOTION_SERIES_OP Series<K> operator+(const Series<K>& a, const Series<K>& b) {
   Series<K> r;
   for (int j = 0; j <= K; ++j) r[j] = a[j] + b[j];
   return r;
 }
 template <int K>
-Series<K> operator-(const Series<K>& a, const Series<K>& b) {
+SAFEMOTION_SERIES_OP Series<K> operator-(const Series<K>& a, const Series<K>& b) {
   Series<K> r;
   for (int j = 0; j <= K; ++j) r[j] = a[j] - b[j];
   return r;
 }
 template <int K>
-Series<K> operator-(const Series<K>& a) {
+SAFEMOTION_SERIES_OP Series<K> operator-(const Series<K>& a) {
   Series<K> r;
   for (int j = 0; j <= K; ++j) r[j] = -a[j];
   return r;
 }
 /// A constant only moves the value coefficient.
 template <int K>
-Series<K> operator+(const Series<K>& a, double c) {
+SAFEMOTION_SERIES_OP Series<K> operator+(const Series<K>& a, double c) {
   Series<K> r = a;
   r[0] = a[0] + c;
   return r;
@@ -74,13 +80,13 @@ Series<K> operator+(double c, const Series<K>& a) {
   return a + c;
 }
 template <int K>
-Series<K> operator-(const Series<K>& a, double c) {
+SAFEMOTION_SERIES_OP Series<K> operator-(const Series<K>& a, double c) {
   Series<K> r = a;
   r[0] = a[0] - c;
   return r;
 }
 template <int K>
-Series<K> operator-(double c, const Series<K>& a) {
+SAFEMOTION_SERIES_OP Series<K> operator-(double c, const Series<K>& a) {
   Series<K> r = -a;
   r[0] = c - a[0];
   return r;
@@ -88,19 +94,19 @@ Series<K> operator-(double c, const Series<K>& a) {
 
 /// Scaling by a constant of known sign (no sign test per coefficient).
 template <int K>
-Series<K> mul_pos(const Series<K>& a, double c) {
+SAFEMOTION_SERIES_OP Series<K> mul_pos(const Series<K>& a, double c) {
   Series<K> r;
   for (int j = 0; j <= K; ++j) r[j] = safemotion::mul_pos(a[j], c);
   return r;
 }
 template <int K>
-Series<K> mul_neg(const Series<K>& a, double c) {
+SAFEMOTION_SERIES_OP Series<K> mul_neg(const Series<K>& a, double c) {
   Series<K> r;
   for (int j = 0; j <= K; ++j) r[j] = safemotion::mul_neg(a[j], c);
   return r;
 }
 template <int K>
-Series<K> operator*(const Series<K>& a, double c) {
+SAFEMOTION_SERIES_OP Series<K> operator*(const Series<K>& a, double c) {
   Series<K> r;
   for (int j = 0; j <= K; ++j) r[j] = a[j] * c;
   return r;
@@ -112,7 +118,7 @@ Series<K> operator*(double c, const Series<K>& a) {
 
 /// Cauchy product, truncated: r_k = sum_{j=0..k} a_j b_{k-j}.
 template <int K>
-Series<K> operator*(const Series<K>& a, const Series<K>& b) {
+SAFEMOTION_SERIES_OP Series<K> operator*(const Series<K>& a, const Series<K>& b) {
   Series<K> r;
   for (int k = 0; k <= K; ++k) {
     Interval s = a[0] * b[k];
@@ -124,7 +130,7 @@ Series<K> operator*(const Series<K>& a, const Series<K>& b) {
 
 /// r_k = sum a_j a_{k-j}, using the symmetry and an interval square for the middle term.
 template <int K>
-Series<K> square(const Series<K>& a) {
+SAFEMOTION_SERIES_OP Series<K> square(const Series<K>& a) {
   Series<K> r;
   for (int k = 0; k <= K; ++k) {
     Interval s(0.0);
@@ -138,7 +144,7 @@ Series<K> square(const Series<K>& a) {
 
 /// r = a / b: r_k = (a_k - sum_{j=1..k} b_j r_{k-j}) / b_0; b_0 containing 0 gives entire.
 template <int K>
-Series<K> operator/(const Series<K>& a, const Series<K>& b) {
+SAFEMOTION_SERIES_OP Series<K> operator/(const Series<K>& a, const Series<K>& b) {
   Series<K> r;
   for (int k = 0; k <= K; ++k) {
     Interval s = a[k];
@@ -148,7 +154,7 @@ Series<K> operator/(const Series<K>& a, const Series<K>& b) {
   return r;
 }
 template <int K>
-Series<K> operator/(const Series<K>& a, double c) {
+SAFEMOTION_SERIES_OP Series<K> operator/(const Series<K>& a, double c) {
   Series<K> r;
   for (int j = 0; j <= K; ++j) r[j] = a[j] / c;
   return r;
@@ -165,7 +171,7 @@ struct SeriesSinCos {
   Series<K> sin, cos;
 };
 template <int K>
-SeriesSinCos<K> sincos(const Series<K>& u) {
+SAFEMOTION_SERIES_OP SeriesSinCos<K> sincos(const Series<K>& u) {
   SeriesSinCos<K> r;
   const SinCos sc0 = safemotion::sincos(u[0]);
   r.sin[0] = sc0.sin;
@@ -207,6 +213,8 @@ Interval evaluate_centred(const Series<K>& c, int n, double r) {
 }
 
 }  // namespace safemotion::taylor
+
+#undef SAFEMOTION_SERIES_OP
 
 #if defined(__clang__)
 #pragma float_control(pop)

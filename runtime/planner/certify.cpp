@@ -167,7 +167,7 @@ FineBounds fine_bounds(const KernelSet& kernels, const Trajectory& trajectory,
                        const DenseCheck* dense) {
   const auto start = Clock::now();
   FineBounds f;
-  f.settings.form = kernels.taylor[2] ? Form::Taylor : Form::Natural;
+  f.settings.form = settings.taylor && kernels.taylor[2] ? Form::Taylor : Form::Natural;
   f.settings.order = 2;
   f.settings.splits = std::max(settings.splits, 1);
   const InputEnclosures inputs(trajectory);
@@ -241,6 +241,13 @@ Json dense_json(const DenseCheck& d, const std::vector<Constraint>& constraints)
   return j;
 }
 
+KernelNeeds verify_kernel_needs(const TrajectoryDocument& doc) {
+  const auto c = doc.extra.find("certificate");
+  if (c == doc.extra.end() || !c->is_object()) return {true};
+  const auto form = c->find("form");
+  return {!(form != c->end() && form->is_string() && form->get<std::string>() == "natural")};
+}
+
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples, const FineSettings& fine,
                                const Problem* trusted) {
@@ -251,7 +258,9 @@ Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKer
   v.constraints = dc.checked;
   const Trajectory& t = doc.trajectory;
   v.dense = dense_check(*mk.kernels, t, v.constraints, samples);
-  v.bounds = fine_bounds(*mk.kernels, t, v.constraints, fine, &v.dense);
+  FineSettings settings = fine;
+  settings.taylor = fine.taylor && verify_kernel_needs(doc).taylor;
+  v.bounds = fine_bounds(*mk.kernels, t, v.constraints, settings, &v.dense);
   const Integrity integrity = check_integrity(doc, mk, dc, trusted != nullptr);
   v.problems = integrity.problems;
   v.certified = !v.dense.violated && v.bounds.certified && integrity.ok;

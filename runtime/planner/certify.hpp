@@ -78,6 +78,7 @@ DenseCheck dense_check(const KernelSet& kernels, const Trajectory& trajectory,
 struct FineSettings {
   int splits = 1024;            // uniform sub-intervals of [0, 1]
   long max_refinement = 20000;  // adaptive evaluations per constraint, when refining
+  bool taylor = true;           // the Taylor form of order 2 when the kernels have it
 };
 
 struct FineBounds {
@@ -106,9 +107,16 @@ struct Verification {
   nlohmann::ordered_json report;  // what `safeplan verify` prints
 };
 
+/// The kernels verify_trajectory calls for DOC: the Taylor ones only when its certificate was
+/// made with the centred or Taylor form (or names none), so that checking a natural-form plan
+/// never compiles them.
+KernelNeeds verify_kernel_needs(const TrajectoryDocument& doc);
+
 /// The independent check of a trajectory file (DOC, read from SOURCE; MK its model and kernels)
 /// against the constraints it states, none looser than the URDF's, or against TRUSTED (a problem
-/// file the user gave) when not null; plus the file's integrity (integrity.hpp).
+/// file the user gave) when not null; plus the file's integrity (integrity.hpp). The fine bounds
+/// use the Taylor form when FINE.taylor and verify_kernel_needs(DOC) ask for it, else the
+/// natural one.
 /// Throws FpEnvironmentError (a UserError) when the floating-point environment is unsound.
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples,

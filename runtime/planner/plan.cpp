@@ -40,6 +40,19 @@ Json method_json(const Problem& p) {
   return j;
 }
 
+/// How the kernels were obtained: linked into the program, or just in time with each part's
+/// compile (or cache load) time, which the solver's seconds do not include.
+Json kernels_json(const KernelOrigin& o) {
+  if (o.linked) return {{"origin", "linked"}};
+  Json parts = Json::array();
+  for (const KernelOrigin::Part& p : o.parts)
+    parts.push_back({{"part", p.name},
+                     {"from_cache", p.from_cache},
+                     {"compile_seconds", p.compile_seconds},
+                     {"load_seconds", p.load_seconds}});
+  return {{"origin", "just in time"}, {"seconds", o.seconds}, {"parts", parts}};
+}
+
 Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& nlp,
                  const IpoptSettings& settings) {
   const NlpCounters& n = r.counters;
@@ -53,6 +66,7 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
             {"cost", r.solve.cost},
             {"seconds", r.solve.seconds},
             {"cpu_seconds", r.solve.cpu_seconds},
+            {"kernels", kernels_json(r.kernels)},
             {"evaluations",
              {{"cost", n.cost_evaluations},
               {"constraints", n.constraint_evaluations},
@@ -124,6 +138,7 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   if (!mk.kernels) throw InternalError("plan: no kernels for the model");
   const KernelSet& kernels = *mk.kernels;
   PlanResult r;
+  r.kernels = mk.origin;
   check_problem_against_model(problem, kernels);
   const Model model = apply_limit_overrides(mk.model, problem.limits, problem.source);
   const ConstraintOptions rows = problem_constraint_options(problem, model);

@@ -65,6 +65,7 @@ struct PlanResult {
   std::optional<Certificate> certificate;
   std::optional<DenseCheck> dense;
   std::optional<StepFigures> figures;  // sampled at the dense check's points
+  KernelOrigin kernels;                // how the kernels were obtained (not in solve.seconds)
 };
 
 /// Solves PROBLEM on MK (the model and kernels of problem.model). Throws UserError on input

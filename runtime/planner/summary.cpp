@@ -68,11 +68,30 @@ std::string mirror_line(const Problem& problem, const TrajectoryDocument& doc) {
   return line;
 }
 
+/// "compiled in 2.91 s (kernels 2.80 s, taylor 1.80 s, side by side)" or "loaded from the
+/// cache in 0.012 s": the kernels' own time, which the solver's does not include.
+std::string kernels_line(const KernelOrigin& o) {
+  bool compiled = false;
+  std::string parts;
+  for (const KernelOrigin::Part& p : o.parts) {
+    compiled = compiled || !p.from_cache;
+    parts += (parts.empty() ? "" : ", ") + p.name + " " +
+             (p.from_cache ? "from the cache" : format("%.2f", p.compile_seconds) + " s");
+  }
+  if (o.parts.empty()) return "just in time, already loaded by this process";
+  return "just in time, " +
+         std::string(compiled ? "compiled in " + format("%.2f", o.seconds) + " s (" + parts +
+                                    (o.parts.size() > 1 ? ", side by side)" : ")")
+                              : "loaded from the cache in " + format("%.3f", o.seconds) + " s") +
+         "; not in the solver's time";
+}
+
 }  // namespace
 
 std::string plan_summary(const Problem& problem, const PlanResult& r) {
   std::ostringstream out;
   out << "  problem     " << problem.source << " (" << method_line(problem) << ")\n";
+  if (!r.kernels.linked) out << "  kernels     " << kernels_line(r.kernels) << "\n";
   out << "  solver      " << r.solve.status << ", " << r.solve.iterations << " iterations, "
       << format("%.3f", r.solve.seconds) << " s\n";
   if (r.classical_start)

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "runtime/kernels/model_kernels.hpp"
 #include "runtime/trajectory/trajectory.hpp"
 #include "runtime/trajectory/trajectory_file.hpp"
 
@@ -106,5 +107,12 @@ struct Problem {
   /// itself for a mirrored or periodic step's end pose to follow from its start pose.
   std::pair<double, double> mirror_tolerance{1e-3, 1e-3};
 };
+
+/// The kernels a solve of PROBLEM calls beyond the values, Jacobian and interval ones: the Taylor
+/// kernels for the safe method's centred and Taylor forms.
+inline KernelNeeds kernel_needs(const Problem& problem) {
+  const Discretisation& d = problem.discretisation;
+  return {d.method == MethodKind::Safe && d.form != "natural"};
+}
 
 }  // namespace safemotion

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <utility>
 
 #include "codegen/model_hash.hpp"
@@ -218,14 +219,26 @@ JitOptions options_from_environment() {
 
 JitCounters jit_counters() { return {compiles.load(), cache_hits.load(), recoveries.load()}; }
 
-JitKernels::JitKernels(const Model& model, const std::string& source, const JitOptions& options)
+JitKernels::JitKernels(const Model& model, const std::string& source, const JitOptions& options,
+                       bool taylor_at_once)
     : source_(source), options_(options) {
   const auto start = std::chrono::steady_clock::now();
   sources_ = kernel_sources(model, source);
   generate_seconds_ = seconds_since(start);
+  // Both parts at once keep both CPUs busy: the Jacobian unit alone takes longer than the
+  // Taylor one since the series operations are calls (runtime/numeric/taylor.hpp).
+  std::future<Obtained> taylor_part;
+  if (taylor_at_once)
+    taylor_part = std::async(std::launch::async,
+                             [this] { return obtain(sources_, Part::taylor, options_, source_); });
   Obtained eager = obtain(sources_, Part::values_jacobian_interval, options_, source_);
   code_ = std::move(eager.code);
   report_ = eager.report;
+  if (taylor_part.valid())
+    std::call_once(taylor_once_, [&] {
+      Obtained t = taylor_part.get();
+      install_taylor(std::move(t.code), t.report);
+    });
 
   KernelSet& k = kernels_;
   k.name = sources_.name;
@@ -236,8 +249,10 @@ JitKernels::JitKernels(const Model& model, const std::string& source, const JitO
   k.jacobian = reinterpret_cast<JacobianFn>(code_->symbol(sources_.name + "_jacobian"));
   k.interval = reinterpret_cast<SetFn>(code_->symbol(sources_.name + "_interval"));
   k.layout = output_layout(k.joints, sources_.outputs);
-  slot_ = claim_slot(this);
-  if (slot_ < 0) load_taylor();  // every slot taken: no laziness for this one
+  if (!taylor_code_) {
+    slot_ = claim_slot(this);
+    if (slot_ < 0) taylor(1);  // every slot taken: no laziness for this one
+  }
   for (int order = 1; order <= kMaxTaylorOrder; ++order)
     k.taylor[order] = slot_ < 0 ? taylor_[order] : trampolines[slot_][order];
 }
@@ -257,36 +272,60 @@ SetFn JitKernels::taylor(int order) {
 
 void JitKernels::load_taylor() {
   Obtained t = obtain(sources_, Part::taylor, options_, source_);
+  install_taylor(std::move(t.code), t.report);
+}
+
+void JitKernels::install_taylor(std::unique_ptr<LoadedCode> code, const PartReport& report) {
   for (int order = 1; order <= kMaxTaylorOrder; ++order)
     taylor_[order] =
-        reinterpret_cast<SetFn>(t.code->symbol(sources_.name + "_taylor" + std::to_string(order)));
-  taylor_report_ = t.report;
-  taylor_code_ = std::move(t.code);
+        reinterpret_cast<SetFn>(code->symbol(sources_.name + "_taylor" + std::to_string(order)));
+  taylor_report_ = report;
+  taylor_code_ = std::move(code);
   if (timing_requested()) print_report("Taylor kernels", taylor_report_);
 }
 
 namespace {
 
-const KernelSet* provide_kernels(const Model& model, const std::string& source) {
+KernelOrigin::Part origin_part(const char* name, const PartReport& r) {
+  return {name, r.from_cache, r.compile_seconds, r.load_seconds};
+}
+
+ProvidedKernels provide_kernels(const Model& model, const std::string& source,
+                                const KernelNeeds& needs) {
   static std::mutex mutex;
   // Never destroyed: the code must outlive every user of its entry points, including static
   // destructors; the pointer keeps it reachable, so leak checkers do not report it.
   static auto* built = new std::vector<std::unique_ptr<JitKernels>>;
   std::lock_guard<std::mutex> lock(mutex);
+  const auto start = std::chrono::steady_clock::now();
+  ProvidedKernels out;
+  out.origin.linked = false;
   const std::string text = codegen::canonical_model_text(model);
   const std::string hash = codegen::hash_text(text);
   for (const auto& k : *built)
-    if (k->kernels().model_hash == hash && k->kernels().model_text == text) return &k->kernels();
-  const auto start = std::chrono::steady_clock::now();
-  auto k = std::make_unique<JitKernels>(model, source, options_from_environment());
+    if (k->kernels().model_hash == hash && k->kernels().model_text == text) {
+      if (needs.taylor && !k->taylor_report()) {
+        k->taylor(1);
+        out.origin.parts.push_back(origin_part("taylor", *k->taylor_report()));
+      }
+      out.kernels = &k->kernels();
+      out.origin.seconds = seconds_since(start);
+      return out;
+    }
+  auto k = std::make_unique<JitKernels>(model, source, options_from_environment(), needs.taylor);
+  out.origin.seconds = seconds_since(start);
+  out.origin.parts.push_back(origin_part("kernels", k->report()));
+  if (const PartReport* t = k->taylor_report())
+    out.origin.parts.push_back(origin_part("taylor", *t));
   if (timing_requested()) {
     std::fprintf(stderr, "safeplan: jit: model %s: kernels generated in %.3f s\n", hash.c_str(),
                  k->generate_seconds());
     print_report("values, Jacobian and interval kernels", k->report());
-    std::fprintf(stderr, "safeplan: jit: total %.3f s\n", seconds_since(start));
+    std::fprintf(stderr, "safeplan: jit: total %.3f s\n", out.origin.seconds);
   }
   built->push_back(std::move(k));
-  return &built->back()->kernels();
+  out.kernels = &built->back()->kernels();
+  return out;
 }
 
 }  // namespace

@@ -42,8 +42,10 @@ JitCounters jit_counters();
 class JitKernels {
  public:
   /// Generates and loads the values, Jacobian and interval kernels of MODEL; the Taylor kernels
-  /// follow on first use. Throws UserError naming SOURCE when no backend can build them.
-  JitKernels(const Model& model, const std::string& source, const JitOptions& options);
+  /// too when TAYLOR_AT_ONCE (compiled beside the others), else on first use. Throws UserError
+  /// naming SOURCE when no backend can build them.
+  JitKernels(const Model& model, const std::string& source, const JitOptions& options,
+             bool taylor_at_once = false);
   ~JitKernels();
   JitKernels(const JitKernels&) = delete;
   JitKernels& operator=(const JitKernels&) = delete;
@@ -70,6 +72,7 @@ class JitKernels {
   KernelSet kernels_;
 
   void load_taylor();
+  void install_taylor(std::unique_ptr<LoadedCode> code, const PartReport& report);
 };
 
 /// Registers the just-in-time provider with load_model_with_kernels: kernel sets are built once
