@@ -43,7 +43,12 @@ target_link_libraries(test_jit_kernels PRIVATE safemotion_jit safemotion_shipped
 target_compile_definitions(test_jit_kernels PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_jit_kernels TEST_PREFIX "jit." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS jit)
-set(jit_tests jit.plan_matches_aot jit.cache)
+add_test(NAME jit.parts_a_command_needs
+  COMMAND ${jit_check} -DMODE=parts -DKERNEL_CACHE=${caches}/parts
+          -DPROBLEM=${PROJECT_SOURCE_DIR}/models/test/arm3d_reach.yaml
+          -DTAYLOR_PROBLEM=${PROJECT_SOURCE_DIR}/models/hoap3/step5cm_physical.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_jit.cmake)
+set(jit_tests jit.plan_matches_aot jit.cache jit.parts_a_command_needs)
 if(SAFEMOTION_JIT_BACKEND STREQUAL "clang")
   add_test(NAME jit.system_compiler
     COMMAND ${jit_check} -DMODE=system -DKERNEL_CACHE=${caches}/system

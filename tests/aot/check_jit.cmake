@@ -9,6 +9,9 @@
 #           the other kinds of damage.)
 #   system: -DTRAJECTORY=file: the fallback (system compiler and dlopen) prints what Clang's
 #           in-process kernels print.
+#   parts:  -DPROBLEM=file (natural form) -DTAYLOR_PROBLEM=file (Taylor form): planning and
+#           verifying the first never compiles the Taylor kernels; planning the second compiles
+#           both parts before the solve; both summaries report the kernels' time.
 cmake_minimum_required(VERSION 3.25)  # policies for if(): quoted arguments are not dereferenced
 
 function(run OUT)
@@ -115,6 +118,39 @@ elseif(MODE STREQUAL "system")
   expect_stderr(system "system backend" "the system compiler backend")
   expect_same(clang system "the system compiler's kernels print another result than Clang's")
   message(STATUS "${TRAJECTORY}: the system compiler and dlopen give Clang's result")
+elseif(MODE STREQUAL "parts")
+  set(natural_file ${KERNEL_CACHE}/natural.json)
+  run(natural ${jit} SAFEMOTION_KERNELS=jit ${SAFEPLAN} plan ${PROBLEM} -o ${natural_file})
+  expect_stderr(natural "values, Jacobian and interval kernels compiled in" "a compile")
+  if("${natural_err}" MATCHES "Taylor")
+    message(FATAL_ERROR "`${natural_command}` (natural form) compiled the Taylor kernels:\n"
+                        "${natural_err}")
+  endif()
+  if(NOT "${natural}" MATCHES "\n  kernels     just in time, compiled in [0-9.]+ s [(]kernels")
+    message(FATAL_ERROR "`${natural_command}`: no kernels line in the summary:\n${natural}")
+  endif()
+  file(READ ${natural_file} text)
+  string(JSON origin GET "${text}" solver kernels origin)
+  string(JSON parts LENGTH "${text}" solver kernels parts)
+  if(NOT origin STREQUAL "just in time" OR NOT parts EQUAL 1)
+    message(FATAL_ERROR "${natural_file}: solver.kernels is not one part just in time:\n${text}")
+  endif()
+  run(verified ${jit} SAFEMOTION_KERNELS=jit ${SAFEPLAN} verify ${natural_file})
+  if("${verified_err}" MATCHES "Taylor")
+    message(FATAL_ERROR "`${verified_command}` of a natural-form plan compiled the Taylor kernels:"
+                        "\n${verified_err}")
+  endif()
+
+  run(taylor ${jit} SAFEMOTION_KERNELS=jit ${SAFEPLAN} plan ${TAYLOR_PROBLEM}
+      -o ${KERNEL_CACHE}/taylor.json)
+  expect_stderr(taylor "Taylor kernels compiled in" "a compile of the Taylor kernels")
+  set(both "kernels     just in time, compiled in [0-9.]+ s [(]kernels [0-9.]+ s, taylor [0-9.]+ s")
+  if(NOT "${taylor}" MATCHES "${both}")
+    message(FATAL_ERROR "`${taylor_command}`: the summary does not report both parts compiled "
+                        "before the solve:\n${taylor}")
+  endif()
+  message(STATUS "natural form: no Taylor kernels compiled to plan and verify; Taylor form: "
+                 "both parts compiled before the solve")
 else()
-  message(FATAL_ERROR "check_jit.cmake: MODE must be plan, cache or system, got '${MODE}'")
+  message(FATAL_ERROR "check_jit.cmake: MODE must be plan, cache, system or parts, got '${MODE}'")
 endif()
