@@ -3,8 +3,10 @@
 #include <iostream>
 #include <memory>
 
+#include "frontend/errors.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/cli/problem_flags.hpp"
+#include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/plan.hpp"
 #include "runtime/planner/summary.hpp"
 
@@ -15,34 +17,45 @@ Command add_plan_command(CLI::App& app) {
     ProblemFlags problem;
     std::string output;
     bool verbose = false;
+    std::vector<std::string> ipopt;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand("plan", "solve a planning problem (Ipopt) and certify it");
   f->problem.add_to(*cmd);
   cmd->add_option("-o,--output", f->output, "trajectory file to write (JSON)")->required();
   cmd->add_flag("--verbose", f->verbose, "Ipopt's iteration log");
-  return {cmd, [f] {
-            const Problem p = f->problem.read();
-            Model chain = load_chain_model(p.model, ".", p.source);
-            planner::problem_mirror_pairing(p, chain);  // refused before kernels are compiled
-            const ModelWithKernels mk =
-                with_kernels(std::move(chain), p.source, shipped_kernels(), kernel_needs(p));
-            planner::PlanOptions options;
-            options.verbose = f->verbose;
-            const planner::PlanResult r = planner::plan(p, mk, options);
-            if (r.document) planner::write_plan(f->output, r);
-            if (!r.document && r.failed_document) planner::write_failed_plan(f->output, r);
-            std::ostream& out = r.exit_code == 0 ? std::cout : std::cerr;
-            out << planner::plan_summary(p, r);
-            const std::string wrote = r.document ? "; wrote " + f->output
-                                      : r.failed_document
-                                          ? "; no plan written: the solver's last point is in " +
-                                                planner::failed_plan_path(f->output) +
-                                                " (not a plan, for inspection)"
-                                          : "; nothing written";
-            out << "safeplan: " << r.message << wrote << "\n";
-            return r.exit_code;
-          }};
+  cmd->add_option("--ipopt", f->ipopt,
+                  "an Ipopt option NAME=VALUE for the solves (repeatable; applied last; the "
+                  "certificate and the checks do not depend on it)");
+  return {
+      cmd, [f] {
+        for (const std::string& option : f->ipopt)
+          if (!planner::valid_ipopt_option(option))
+            throw UserError(describe("command line", "--ipopt " + option,
+                                     "NAME=VALUE, an Ipopt option and a value it accepts", option,
+                                     "Ipopt's options: coin-or.github.io/Ipopt/OPTIONS"));
+        const Problem p = f->problem.read();
+        Model chain = load_chain_model(p.model, ".", p.source);
+        planner::problem_mirror_pairing(p, chain);  // refused before kernels are compiled
+        const ModelWithKernels mk =
+            with_kernels(std::move(chain), p.source, shipped_kernels(), kernel_needs(p));
+        planner::PlanOptions options;
+        options.verbose = f->verbose;
+        options.ipopt_options = f->ipopt;
+        const planner::PlanResult r = planner::plan(p, mk, options);
+        if (r.document) planner::write_plan(f->output, r);
+        if (!r.document && r.failed_document) planner::write_failed_plan(f->output, r);
+        std::ostream& out = r.exit_code == 0 ? std::cout : std::cerr;
+        out << planner::plan_summary(p, r);
+        const std::string wrote = r.document ? "; wrote " + f->output
+                                  : r.failed_document
+                                      ? "; no plan written: the solver's last point is in " +
+                                            planner::failed_plan_path(f->output) +
+                                            " (not a plan, for inspection)"
+                                      : "; nothing written";
+        out << "safeplan: " << r.message << wrote << "\n";
+        return r.exit_code;
+      }};
 }
 
 }  // namespace safemotion

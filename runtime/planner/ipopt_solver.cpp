@@ -377,6 +377,24 @@ nlohmann::ordered_json ipopt_options_json(const IpoptSettings& settings) {
 
 namespace {
 
+/// Sets NAME to VALUE by the option's registered type; false when Ipopt has no such option or
+/// refuses the value.
+bool set_option(Ipopt::IpoptApplication& app, const std::string& name, const std::string& value) {
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(reg) || value.empty()) return false;
+  Ipopt::OptionsList& o = *app.Options();
+  char* end = nullptr;
+  if (reg->Type() == Ipopt::OT_Integer) {
+    const long v = std::strtol(value.c_str(), &end, 10);
+    return *end == '\0' && o.SetIntegerValue(name, static_cast<Index>(v));
+  }
+  if (reg->Type() == Ipopt::OT_Number) {
+    const double v = std::strtod(value.c_str(), &end);
+    return *end == '\0' && o.SetNumericValue(name, v);
+  }
+  return o.SetStringValue(name, value);
+}
+
 SolveOutcome solve_once(PlannerNlp& nlp, const std::vector<double>& x0,
                         const IpoptSettings& settings) {
   std::lock_guard<std::mutex> lock(solver_mutex());
@@ -387,23 +405,8 @@ SolveOutcome solve_once(PlannerNlp& nlp, const std::vector<double>& x0,
   o.SetStringValue("sb", "yes");  // no banner
   o.SetIntegerValue("print_level", settings.verbose ? 5 : 0);
   bool options_ok = true;
-  for (const auto& [name, value] : ipopt_options(settings)) {
-    const Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app->RegOptions()->GetOption(name);
-    if (!Ipopt::IsValid(reg) || value.empty()) {
-      options_ok = false;
-      continue;
-    }
-    char* end = nullptr;
-    if (reg->Type() == Ipopt::OT_Integer) {
-      const long v = std::strtol(value.c_str(), &end, 10);
-      options_ok = *end == '\0' && o.SetIntegerValue(name, static_cast<Index>(v)) && options_ok;
-    } else if (reg->Type() == Ipopt::OT_Number) {
-      const double v = std::strtod(value.c_str(), &end);
-      options_ok = *end == '\0' && o.SetNumericValue(name, v) && options_ok;
-    } else {
-      options_ok = o.SetStringValue(name, value) && options_ok;
-    }
-  }
+  for (const auto& [name, value] : ipopt_options(settings))
+    options_ok = set_option(*app, name, value) && options_ok;
   std::istringstream no_options_file;
   Ipopt::ApplicationReturnStatus status = app->Initialize(no_options_file);
   const auto start = std::chrono::steady_clock::now();
@@ -450,6 +453,15 @@ SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
     out = std::move(next);
   }
   return out;
+}
+
+bool valid_ipopt_option(const std::string& option) {
+  const size_t eq = option.find('=');
+  if (eq == std::string::npos) return false;
+  std::lock_guard<std::mutex> lock(solver_mutex());
+  // No console journal: Ipopt would print its own complaint about a refused value on stdout.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  return set_option(*app, option.substr(0, eq), option.substr(eq + 1));
 }
 
 }  // namespace safemotion::planner

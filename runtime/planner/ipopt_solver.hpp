@@ -79,6 +79,9 @@ struct SolveOutcome {
 };
 
 /// "Ipopt 3.11.9" (the version linked).
+/// True when OPTION is NAME=VALUE for an option Ipopt has and a value it accepts.
+bool valid_ipopt_option(const std::string& option);
+
 std::string ipopt_version();
 
 /// The Ipopt options the settings stand for, NAME -> VALUE in the order they are applied (later

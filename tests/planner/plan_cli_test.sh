@@ -4,7 +4,8 @@
 #     exit 2, the message names the file and the key, and no output file appears;
 #   - impossible bounds (a step shorter than the velocity limits allow): the solver's status,
 #     exit 1, the most violated rows at its last point, that point in OUT.failed.json (which
-#     verify refuses as not a plan), and an output file already there is left exactly as it was.
+#     verify refuses as not a plan), and an output file already there is left exactly as it was;
+#   - --ipopt NAME=VALUE: refused (exit 2) unless Ipopt has the option and takes the value.
 #   plan_cli_test.sh SAFEPLAN SOURCE_DIR
 set -u
 safeplan=$1
@@ -110,6 +111,19 @@ grep -q "the legs mirror each other to within 0.0003" "$work/h.json" ||
 expect legs_beyond_tolerance 2 "mirror_tolerance" "legs that differ by 0.009" -- \
   plan "$work/legs_5.yaml" -o "$work/i.json"
 [ -e "$work/i.json" ] && fail "legs_beyond_tolerance: an output file was written"
+
+# --ipopt: an option Ipopt does not have, or a value it refuses, is a user error before any solve.
+expect ipopt_unknown 2 "--ipopt no_such_option=1" "an Ipopt option" -- \
+  plan "$src/models/hoap3/step5cm.yaml" --ipopt no_such_option=1 -o "$work/o.json"
+expect ipopt_bad_value 2 "--ipopt max_iter=-3" -- \
+  plan "$src/models/hoap3/step5cm.yaml" --ipopt max_iter=-3 -o "$work/o.json"
+grep -q "max_iter" "$work/out" && fail "ipopt_bad_value: Ipopt's own complaint on stdout"
+[ -e "$work/o.json" ] && fail "ipopt_unknown: an output file was written"
+# An accepted one reaches the solver and is recorded with the others in the trajectory file.
+expect ipopt_applied 1 "max_iterations" -- \
+  plan "$src/models/hoap3/step5cm.yaml" --ipopt max_iter=2 -o "$work/p.json"
+grep -q '"max_iter": 2' "$work/p.failed.json" ||
+  fail "ipopt_applied: max_iter=2 not among the solver options of p.failed.json"
 
 [ "$failures" -eq 0 ] && echo "plan_cli_test: all cases pass"
 [ "$failures" -eq 0 ]
