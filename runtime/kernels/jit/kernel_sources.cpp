@@ -77,8 +77,11 @@ std::vector<std::string> part_symbols(const KernelSources& s, Part part) {
           s.name + "_interval"};
 }
 
+// -O1: measured per part on the 12-joint HOAP-3 legs (docs/PERFORMANCE.md, "JIT"), it compiles
+// each part as fast as -O2 or faster (the Jacobian unit, the longest, 2.35 s against 2.95 s) and
+// the code runs as fast (the Jacobian kernel 8 % slower, a few milliseconds of a plan).
 std::vector<std::string> compile_flags(const std::string& include_dir) {
-  return {"-std=c++17", "-O2", "-ffp-contract=off", "-fno-fast-math",
+  return {"-std=c++17", "-O1", "-ffp-contract=off", "-fno-fast-math",
           "-fPIC",      "-w",  "-I" + include_dir};
 }
 
