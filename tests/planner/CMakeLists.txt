@@ -46,7 +46,7 @@ add_test(NAME planner.plan_cli COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE
 set_tests_properties(planner.plan_cli PROPERTIES LABELS planner TIMEOUT 120)
 
 # The example problems beyond the sagittal chain: the 3-D arm (with its ahead-of-time planner from
-# tests/aot) and the HOAP-3 3-D leg chain.
+# tests/aot), the UR5 of docs/BRING_YOUR_OWN_ROBOT.md (just in time) and the HOAP-3 3-D leg chain.
 add_test(NAME planner.plan_models
          COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plan_models_test.sh
                  $<TARGET_FILE:safeplan> $<TARGET_FILE:arm3d_planner> ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,9 @@
 #     the safe time-minimum plan is certified and `safeplan verify` agrees;
 #   - models/test/arm3d_reach_rest.yaml, the same reach from rest to rest with the base joint's
 #     start posture given: certified, verified (with its rest condition), j1 = 0.12 at s = 0;
+#   - models/ur5/reach.yaml, the UR5 of docs/BRING_YOUR_OWN_ROBOT.md (a URDF written by others,
+#     kernels compiled just in time, a few seconds): certified, verified (with its rest condition),
+#     the tool at (0.15, 0.45, 0.20) at s = 1, as the tutorial shows;
 #   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D physical step (ZMP in the sole polygon,
 #     friction pyramid, swing-sole clearance, lift and flat ends): one iteration is exit 1 with
 #     max_iterations and no file; the full solve (about 10 s) is certified, and verify agrees.
@@ -34,6 +37,22 @@ elif ! grep -q '"rest_velocity"' "$work/verify_rest.json"; then
   echo "FAIL: arm3d_reach_rest: verify did not check the rest condition"; status=1
 elif ! "$arm_planner" eval "$work/rest.json" --s 0 | grep -A1 '"q": \[' | grep -q '^ *0.12,$'; then
   echo "FAIL: arm3d_reach_rest: j1 does not start at 0.12"; status=1
+fi
+
+if ! "$safeplan" plan "$src/models/ur5/reach.yaml" -o "$work/ur5.json" >"$work/out" 2>&1; then
+  echo "FAIL: ur5 reach did not plan"; cat "$work/out"; status=1
+elif ! grep -q "certified   yes" "$work/out"; then
+  echo "FAIL: ur5 reach is not certified"; cat "$work/out"; status=1
+elif ! "$safeplan" verify "$work/ur5.json" >"$work/verify_ur5.json" 2>/dev/null; then
+  echo "FAIL: safeplan verify rejects the ur5 reach's plan"; cat "$work/verify_ur5.json"; status=1
+elif ! grep -q '"rest_velocity"' "$work/verify_ur5.json"; then
+  echo "FAIL: ur5 reach: verify did not check the rest condition"; status=1
+elif ! "$safeplan" eval "$work/ur5.json" --s 1 | tr -d ' \n' |
+     sed -n 's/.*"tip":{"position":\[\([^]]*\)\].*/\1/p' | awk -F, '
+       function off(a, b) { return a > b ? a - b : b - a }
+       { ok = NF == 3 && off($1, 0.15) < 1e-6 && off($2, 0.45) < 1e-6 && off($3, 0.20) < 1e-6 }
+       END { exit !ok }'; then
+  echo "FAIL: ur5 reach: the tool does not end at (0.15, 0.45, 0.20)"; status=1
 fi
 
 "$safeplan" plan "$src/models/hoap3/step5cm_3d.yaml" --max-iter 1 -o "$work/step3d.json" \
