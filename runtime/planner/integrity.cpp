@@ -226,7 +226,9 @@ Json coverage_json(const std::vector<Constraint>& checked, const Model& model,
   std::string lift_at;
   for (const Constraint& c : checked)
     if (c.at && c.name.rfind("swing_lift", 0) == 0) lift_at = Json(*c.at).dump();
-  family("swing_lift", "swing sole lifted (every corner, at s = " + lift_at + ")",
+  family("swing_lift",
+         lift_at.empty() ? "swing sole lifted"
+                         : "swing sole lifted (every corner, at s = " + lift_at + ")",
          "the file gives no swing.lift");
   const int flat = rows("swing_flat_start") + rows("swing_flat_end");
   if (flat > 0)
