@@ -32,6 +32,11 @@ void ChainArgs::add_to(CLI::App& command) {
   command.add_flag("--allow-out-of-range-locks", allow_out_of_range_locks,
                    "hold joints outside their URDF <limit> range (a posture the robot cannot "
                    "take); refused otherwise");
+  command
+      .add_option("--accept-inertia", accept_inertia,
+                  "use LINK's inertia as given although no rigid body has it (refused on the "
+                  "chain otherwise; off the chain it is lumped with a warning); repeatable")
+      ->type_name("LINK");
 }
 
 ChainOptions ChainArgs::options() const {
@@ -40,6 +45,7 @@ ChainOptions ChainArgs::options() const {
   o.tip = tip;
   o.sagittal = plane == "sagittal";
   o.allow_out_of_range_locks = allow_out_of_range_locks;
+  o.accept_inertia = accept_inertia;
   for (const std::string& lock : locks) {
     const size_t eq = lock.find('=');
     double value = 0.0;

@@ -16,6 +16,7 @@ struct ChainArgs {
   std::string urdf, root, tip, plane;
   std::vector<std::string> locks;
   bool allow_out_of_range_locks = false;
+  std::vector<std::string> accept_inertia;  // --accept-inertia LINK, repeatable
 
   void add_to(CLI::App& command);
   ChainOptions options() const;  // throws UserError for a malformed --lock

@@ -17,7 +17,9 @@ namespace {
 Model load_model(const ChainArgs& args) {
   const LoadedUrdf urdf = load_urdf(args.urdf);
   for (const std::string& w : urdf.warnings) std::cerr << "safegen: warning: " << w << "\n";
-  return build_chain(urdf, args.options());
+  Model model = build_chain(urdf, args.options());
+  for (const std::string& w : model.warnings) std::cerr << "safegen: warning: " << w << "\n";
+  return model;
 }
 
 std::vector<double> state_vector(const std::string& text, const std::string& flag,
@@ -41,6 +43,7 @@ std::string normalised_command(const ChainArgs& a, const std::string& name) {
   if (!a.plane.empty()) c += " --plane " + a.plane;
   for (const std::string& l : a.locks) c += " --lock " + l;
   if (a.allow_out_of_range_locks) c += " --allow-out-of-range-locks";
+  for (const std::string& link : a.accept_inertia) c += " --accept-inertia " + link;
   return c + " --name " + name + " -o DIR";
 }
 

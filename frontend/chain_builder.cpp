@@ -8,6 +8,7 @@
 #include <set>
 
 #include "frontend/errors.hpp"
+#include "frontend/inertia_check.hpp"
 #include "frontend/name_suggestions.hpp"
 
 namespace safemotion {
@@ -136,12 +137,15 @@ class ChainBuilder {
   Model build() {
     check_link(options_.root, "--root");
     check_link(options_.tip, "--tip");
+    check_accepted_links();
     find_path();
     read_locks();
     if (options_.sagittal) lock_out_of_plane();
     for (const urdf::Joint* j : path_) check_chain_joint(*j);
     walk();
-    return finish();
+    Model m = finish();
+    check_inertias(defective_, urdf_.path, options_, m);
+    return m;
   }
 
  private:
@@ -151,6 +155,19 @@ class ChainBuilder {
     for (const auto& [n, l] : model_.links_) names.push_back(n);
     throw UserError(describe(urdf_.path, flag, "a link of robot '" + model_.getName() + "'",
                              "'" + name + "'", "the nearest links are " + nearest_of(name, names)));
+  }
+
+  /// Every --accept-inertia / model.accept_inertia entry names a link of the URDF.
+  void check_accepted_links() const {
+    std::vector<std::string> names;
+    for (const auto& [n, l] : model_.links_) names.push_back(n);
+    const bool command_line = options_.locks_file.empty();
+    for (const std::string& link : options_.accept_inertia)
+      if (!model_.getLink(link))
+        throw UserError(describe(command_line ? urdf_.path : options_.locks_file,
+                                 command_line ? "--accept-inertia " + link : "model.accept_inertia",
+                                 "a link of robot '" + model_.getName() + "'", "'" + link + "'",
+                                 "the nearest links are " + nearest_of(link, names)));
   }
 
   /// Joints from the root link to the tip link, in order, and whether each is crossed backwards.
@@ -175,6 +192,11 @@ class ChainBuilder {
     for (auto it = from_tip.rbegin(); it != from_tip.rend(); ++it) {
       path_.push_back(*it);
       reversed_[(*it)->name] = false;
+    }
+    path_links_.insert(options_.root);
+    for (const urdf::Joint* j : path_) {
+      path_links_.insert(j->parent_link_name);
+      path_links_.insert(j->child_link_name);
     }
   }
 
@@ -399,7 +421,11 @@ class ChainBuilder {
     local(0, 2) = local(2, 0) = in.ixz;
     local(1, 2) = local(2, 1) = in.iyz;
     const Mat3<double>& r = body_T_inertial.rot;
+    // Lumped as given even when no rigid body has it: check_inertias() decides afterwards whether
+    // that is an error, and warns when it is not.
     sums_[body].add(in.mass, body_T_inertial.pos, r * local * transpose(r));
+    if (std::string defect = inertia_defect(local); !defect.empty())
+      defective_.push_back({link.name, body, path_links_.count(link.name) > 0, std::move(defect)});
   }
 
   Model finish() {
@@ -434,6 +460,7 @@ class ChainBuilder {
   ChainOptions options_;
   std::vector<const urdf::Joint*> path_;
   std::map<std::string, bool> reversed_;  // path joints only
+  std::set<std::string> path_links_;      // the links of the root-tip path ("on the chain")
   std::map<std::string, double> lock_value_;
   std::map<std::string, std::string> lock_reason_;
   std::vector<ChainJoint> joints_;
@@ -442,6 +469,7 @@ class ChainBuilder {
   Transform<double> tip_placement_;
   std::vector<LockedJoint> locked_;
   std::vector<std::string> merged_fixed_;
+  std::vector<DefectiveInertia> defective_;  // massive links whose inertia no rigid body has
 };
 
 }  // namespace

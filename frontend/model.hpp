@@ -61,6 +61,9 @@ struct ChainOptions {
   /// --allow-out-of-range-locks: hold a joint outside its URDF <limit> range anyway. Off, that is
   /// a user error: the lumped dynamics would be those of a posture the robot cannot take.
   bool allow_out_of_range_locks = false;
+  /// --accept-inertia LINK / model.accept_inertia: links whose inertia is used as given although
+  /// no rigid body has it (frontend/inertia_check.hpp); written where `locks` are.
+  std::vector<std::string> accept_inertia{};
 };
 
 struct Model {
@@ -76,6 +79,9 @@ struct Model {
   /// True when every chain joint moves in the root's x-z plane (revolute axes along y, prismatic
   /// axes across y): the motion is sagittal and the ZMP has an x component only.
   bool planar = false;
+  /// What building the chain took on trust and the user must be told, one "FILE: ..." line each
+  /// (impossible inertias lumped or accepted as given). Not part of the model's dynamics.
+  std::vector<std::string> warnings;
 
   int nq() const { return static_cast<int>(joints.size()); }
   double total_mass() const;

@@ -1,5 +1,5 @@
 // Loading a URDF with urdfdom, turning its console_bridge messages into user errors, and
-// validating what urdfdom accepts but physics does not (negative mass, impossible inertia, ...).
+// validating what urdfdom accepts but physics does not (negative mass, non-finite numbers, ...).
 #pragma once
 
 #include <urdf_model/model.h>
@@ -17,6 +17,8 @@ struct LoadedUrdf {
 };
 
 /// Reads and validates PATH; throws UserError naming the file and the element on bad input.
+/// Inertias are checked later, by build_chain (frontend/inertia_check.hpp), which knows which
+/// links are on the chain.
 LoadedUrdf load_urdf(const std::string& path);
 
 /// The same from a string (PATH is used in messages only).

@@ -40,20 +40,12 @@ void validate_link(const urdf::Link& link, const std::string& file,
   for (double e : entries)
     if (!std::isfinite(e))
       throw UserError(describe(file, element, "finite inertia entries", "a non-finite value"));
-  const auto ev = symmetric_eigenvalues(in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz);
-  const double scale = std::max({std::fabs(ev[0]), std::fabs(ev[2]), 1e-300});
-  const double tol = 1e-9 * scale;
-  const std::string got = "principal moments " + fmt(ev[0]) + ", " + fmt(ev[1]) + ", " + fmt(ev[2]);
-  if (ev[0] < -tol)
-    throw UserError(describe(file, element, "a positive semi-definite inertia", got,
-                             "check the signs of ixx, iyy, izz and the size of the products"));
-  if (ev[2] > ev[0] + ev[1] + tol)
-    throw UserError(
-        describe(file, element,
-                 "an inertia whose largest principal moment is at most the sum of the other "
-                 "two (triangle inequality)",
-                 got));
-  if (in.mass == 0.0 && ev[2] > 0.0)
+  // Whether the inertia is a rigid body's is checked when the chain is built (inertia_check.hpp):
+  // only then is it known whether the link is on the chain, where an impossible inertia is an
+  // error, or lumped into a chain body, where it may be harmless.
+  const bool any_inertia =
+      std::any_of(std::begin(entries), std::end(entries), [](double e) { return e != 0.0; });
+  if (in.mass == 0.0 && any_inertia)
     warnings.push_back(file + ": " + element +
                        ": zero mass but non-zero inertia; treated as massless");
 }
@@ -80,40 +72,6 @@ void validate_joint(const urdf::Joint& joint, const std::string& file) {
     throw UserError(describe(file, element + " <limit>", "effort >= 0 and velocity >= 0",
                              "effort=" + fmt(lim.effort) + " velocity=" + fmt(lim.velocity)));
 }
-
-}  // namespace
-
-std::array<double, 3> symmetric_eigenvalues(double xx, double yy, double zz, double xy, double xz,
-                                            double yz) {
-  double a[3][3] = {{xx, xy, xz}, {xy, yy, yz}, {xz, yz, zz}};
-  for (int sweep = 0; sweep < 50; ++sweep) {
-    const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-    if (off == 0.0) break;
-    for (int p = 0; p < 2; ++p)
-      for (int q = p + 1; q < 3; ++q) {
-        if (a[p][q] == 0.0) continue;
-        const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-        const double t =
-            (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
-        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
-        for (int k = 0; k < 3; ++k) {  // rotate columns p, q
-          const double akp = a[k][p], akq = a[k][q];
-          a[k][p] = c * akp - s * akq;
-          a[k][q] = s * akp + c * akq;
-        }
-        for (int k = 0; k < 3; ++k) {  // rotate rows p, q
-          const double apk = a[p][k], aqk = a[q][k];
-          a[p][k] = c * apk - s * aqk;
-          a[q][k] = s * apk + c * aqk;
-        }
-      }
-  }
-  std::array<double, 3> ev = {a[0][0], a[1][1], a[2][2]};
-  std::sort(ev.begin(), ev.end());
-  return ev;
-}
-
-namespace {
 
 /// urdfdom accepts some graphs that are not trees (a link with two parent joints, a joint that
 /// is its own link's parent, a ring detached from the root): walking them would never end.

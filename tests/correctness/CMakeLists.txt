@@ -17,6 +17,13 @@ foreach(test_name kdl_oracle base_wrench)
   gtest_discover_tests(test_${test_name} TEST_PREFIX "${test_name}." DISCOVERY_MODE PRE_TEST)
 endforeach()
 
+# Impossible inertias lumped, refused or accepted (frontend/inertia_check.hpp); the chain body
+# lumped by hand (tests/data/gripper_arm_lumped.urdf) is the oracle.
+add_executable(test_inertia_policy test_inertia_policy.cpp)
+target_link_libraries(test_inertia_policy PRIVATE safemotion_frontend GTest::gtest_main)
+target_compile_definitions(test_inertia_policy PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_inertia_policy TEST_PREFIX "inertia." DISCOVERY_MODE PRE_TEST)
+
 # The compiled kernels (tests/kernel_registry.hpp) against the interpreter, newton_euler<double>,
 # KDL and finite differences. KDL needs chains that go down the URDF tree, so the HOAP-3 chains
 # l_sole -> r_sole use the copy re-rooted at l_sole that tests/tools writes (same path as there).
