@@ -8,6 +8,7 @@
 
 #include "frontend/errors.hpp"
 #include "runtime/cli/command.hpp"
+#include "runtime/cli/model_warnings.hpp"
 #include "runtime/cli/problem_flags.hpp"
 #include "runtime/multistart/multistart.hpp"
 
@@ -55,6 +56,7 @@ Command add_multistart_command(CLI::App& app) {
             const Problem p = f->problem.read();
             const ModelWithKernels mk =
                 load_model_with_kernels(p.model, ".", p.source, shipped_kernels());
+            print_model_warnings(mk.model, "safeplan");
             if (f->summary_only)
               return multistart::summarise_results_file(
                   o.results, o.resolution, multistart::multistart_settings(p, mk, o), std::cout);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "runtime/cli/command.hpp"
+#include "runtime/cli/model_warnings.hpp"
 #include "runtime/cli/problem_flags.hpp"
 #include "runtime/planner/plan.hpp"
 #include "runtime/planner/summary.hpp"
@@ -24,6 +25,7 @@ Command add_plan_command(CLI::App& app) {
   return {cmd, [f] {
             const Problem p = f->problem.read();
             Model chain = load_chain_model(p.model, ".", p.source);
+            print_model_warnings(chain, "safeplan");
             planner::problem_mirror_pairing(p, chain);  // refused before kernels are compiled
             const ModelWithKernels mk = with_kernels(std::move(chain), p.source, shipped_kernels());
             planner::PlanOptions options;

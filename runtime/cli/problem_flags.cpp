@@ -1,5 +1,6 @@
 #include "runtime/cli/problem_flags.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "frontend/errors.hpp"
@@ -33,6 +34,11 @@ void ProblemFlags::add_to(CLI::App& command) {
   command.add_option_function<std::uint64_t>(
       "--seed", [this](const std::uint64_t& v) { seed = v; }, "random initial guess");
   add_allow_out_of_range_locks(command, allow_out_of_range_locks);
+  command
+      .add_option("--accept-inertia", accept_inertia,
+                  "use LINK's inertia as given although no rigid body has it, as if listed in "
+                  "model.accept_inertia (recorded in the trajectory file); repeatable")
+      ->type_name("LINK");
 }
 
 void add_allow_out_of_range_locks(CLI::App& command, bool& allow) {
@@ -57,6 +63,10 @@ Problem ProblemFlags::read() const {
   if (restarts >= 0) p.solver.restarts = restarts;
   if (seed) p.seed = *seed;
   p.model.allow_out_of_range_locks = allow_out_of_range_locks;
+  std::vector<std::string>& accepted = p.model.accept_inertia;
+  for (const std::string& link : accept_inertia)
+    if (std::find(accepted.begin(), accepted.end(), link) == accepted.end())
+      accepted.push_back(link);
   if (!duration.empty()) {
     if (!(duration[0] < duration[1])) {
       char got[64];

@@ -20,6 +20,7 @@ struct ProblemFlags {
   std::optional<std::uint64_t> seed;
   std::vector<double> duration;  // --duration MIN,MAX
   bool allow_out_of_range_locks = false;
+  std::vector<std::string> accept_inertia;  // added to the file's model.accept_inertia
 
   /// Registers PROBLEM and the override flags on COMMAND.
   void add_to(CLI::App& command);

@@ -10,6 +10,7 @@
 #include "frontend/errors.hpp"
 #include "runtime/bound/trajectory_report.hpp"
 #include "runtime/cli/command.hpp"
+#include "runtime/cli/model_warnings.hpp"
 #include "runtime/cli/problem_flags.hpp"
 #include "runtime/kernels/kernel_set.hpp"
 #include "runtime/planner/certify.hpp"
@@ -32,6 +33,7 @@ LoadedTrajectory load(const std::string& file, bool allow_out_of_range_locks) {
   const std::string dir = std::filesystem::path(file).parent_path().string();
   ModelWithKernels mk =
       load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
+  print_model_warnings(mk.model, "safeplan");
   std::vector<Constraint> constraints = planner::document_constraints(doc, mk, file).checked;
   return {std::move(doc), std::move(mk), std::move(constraints)};
 }
@@ -132,6 +134,7 @@ Command add_verify_command(CLI::App& app) {
             std::cerr << "verify: against " << model.urdf_path << " (model sha256 "
                       << codegen::model_hash(model)
                       << (f->urdf.empty() ? ", named by the file" : "") << ")\n";
+            print_model_warnings(model, "verify");
             // A certificate made for another model is void: say so before any kernel is
             // looked up or compiled for this one.
             if (const std::string stale = planner::stale_model_hash(doc, model); !stale.empty()) {

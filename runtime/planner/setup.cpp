@@ -381,11 +381,18 @@ DocumentConstraints problem_document_constraints(const Problem& problem,
     std::sort(locks.begin(), locks.end());
     return locks;
   };
+  auto sorted_links = [](std::vector<std::string> links) {
+    std::sort(links.begin(), links.end());
+    return links;
+  };
+  // The trusted file decides which impossible inertias are acceptable, as it decides the locks.
   if (!same_urdf || a.root != b.root || a.tip != b.tip || a.plane != b.plane ||
-      sorted(a.locks) != sorted(b.locks))
+      sorted(a.locks) != sorted(b.locks) ||
+      sorted_links(a.accept_inertia) != sorted_links(b.accept_inertia))
     throw UserError(describe(problem.source, "model",
                              "the trajectory's model (" + mk.model.urdf_path + ", root " + b.root +
-                                 ", tip " + b.tip + ", plane " + b.plane + ", its locks)",
+                                 ", tip " + b.tip + ", plane " + b.plane +
+                                 ", its locks and accepted inertias)",
                              a.urdf + ", root " + a.root + ", tip " + a.tip + ", plane " + a.plane,
                              "verify a trajectory against the problem it was planned from"));
   check_problem_against_model(problem, *mk.kernels);

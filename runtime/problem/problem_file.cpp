@@ -329,7 +329,7 @@ class Block {
 };
 
 ModelReference parse_model(const Reader& r, const Value& v, const std::string& base_dir) {
-  const Block b(r, v, {"urdf", "root", "tip", "plane", "locks"});
+  const Block b(r, v, {"urdf", "root", "tip", "plane", "locks", "accept_inertia"});
   ModelReference model;
   const Value& urdf = b.require("urdf", "a path to the URDF file");
   const std::string given = r.text(urdf, "a path to the URDF file");
@@ -354,6 +354,18 @@ ModelReference parse_model(const Reader& r, const Value& v, const std::string& b
     const Block l(r, *locks, {}, "a mapping from joint names to values (radians or metres)");
     for (std::size_t i = 0; i < l.entries().size(); ++i) {
       model.locks.emplace_back(l.name(i), r.number(l.entries()[i]));
+    }
+  }
+  if (const Value* links = b.find("accept_inertia")) {
+    if (!links->node.IsSequence()) r.fail(*links, "a list of link names");
+    for (std::size_t i = 0; i < links->node.size(); ++i) {
+      const Value link{links->node[i], links->node[i].Mark(),
+                       links->path + "[" + std::to_string(i) + "]"};
+      std::string name = r.text(link, "a link name");
+      const auto& listed = model.accept_inertia;
+      if (std::find(listed.begin(), listed.end(), name) != listed.end())
+        r.fail(link, "a link name not listed before", "'" + clip(name) + "' again");
+      model.accept_inertia.push_back(std::move(name));
     }
   }
   return model;

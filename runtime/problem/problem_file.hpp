@@ -1,7 +1,10 @@
 // The problem file (docs/DESIGN.md, section 3): YAML describing what `safeplan plan` solves.
 //
 //   model:          { urdf: PATH (relative to this file), root: LINK, tip: LINK,
-//                     plane: sagittal | none, locks: { JOINT: RAD, ... } }      (required)
+//                     plane: sagittal | none, locks: { JOINT: RAD, ... },
+//                     accept_inertia: [LINK, ...] }                             (required)
+//                   accept_inertia: links whose inertia no rigid body has, used as given
+//                   (frontend/inertia_check.hpp: on the chain they are refused otherwise)
 //   trajectory:     { degree: P >= 1, control_points: N >= P + 1,
 //                     cyclic: mirror | periodic | none }
 //                   mirror: q(T) = M q(0) (positions, the paper's; M swaps left and right);

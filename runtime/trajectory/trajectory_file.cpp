@@ -129,6 +129,17 @@ ModelReference parse_model(const Validator& val, const Json& m) {
       val.fail(key, "a joint name not listed before", "\"" + name + "\" again");
     model.joints.push_back(std::move(name));
   }
+  if (const auto it = m.find("accept_inertia"); it != m.end()) {
+    const Json& links = val.array(*it, "model.accept_inertia");
+    std::set<std::string> listed;
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const std::string key = "model.accept_inertia[" + std::to_string(i) + "]";
+      std::string link = val.string(links[i], key, true);
+      if (!listed.insert(link).second)
+        val.fail(key, "a link name not listed before", "\"" + link + "\" again");
+      model.accept_inertia.push_back(std::move(link));
+    }
+  }
   return model;
 }
 
@@ -233,6 +244,7 @@ ChainOptions chain_options(const ModelReference& model) {
   options.locks = model.locks;
   options.locks_file = model.source;
   options.allow_out_of_range_locks = model.allow_out_of_range_locks;
+  options.accept_inertia = model.accept_inertia;
   return options;
 }
 
@@ -292,7 +304,10 @@ Json to_json(const TrajectoryDocument& doc) {
   for (const auto& [name, value] : doc.model.locks) locks[name] = value;
   model["locks"] = std::move(locks);
   model["joints"] = doc.model.joints;
+  if (!doc.model.accept_inertia.empty()) model["accept_inertia"] = doc.model.accept_inertia;
   append_missing(model, sub("model"));
+  // Never from the document as read: an acceptance must be the model reference's own.
+  if (doc.model.accept_inertia.empty()) model.erase("accept_inertia");
 
   Json spline = Json::object();
   spline["degree"] = traj.basis().degree();

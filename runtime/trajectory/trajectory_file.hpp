@@ -3,7 +3,8 @@
 //   { "format": "safemotion-trajectory/1",
 //     "model": { "urdf": PATH (relative to this file), "root": LINK, "tip": LINK, "plane":
 //     "sagittal" | "none",
-//                "locks": { JOINT: RAD, ... }, "joints": [ JOINT, ... ] },   // chain order
+//                "locks": { JOINT: RAD, ... }, "joints": [ JOINT, ... ],   // chain order
+//                "accept_inertia": [ LINK, ... ] },   // optional; written only when not empty
 //     "duration": SECONDS,
 //     "spline": { "degree": P, "knots": [ ... ],  // the full clamped uniform knot vector
 //                 "control_points": [ [ ... ], ... ] },  // one array per joint, all n of them
@@ -41,13 +42,16 @@ struct ModelReference {
   std::string plane = "none";                         // "sagittal" or "none"
   std::vector<std::pair<std::string, double>> locks;  // --lock NAME=VALUE, in file order
   std::vector<std::string> joints;                    // chain order, URDF names
+  /// --accept-inertia / model.accept_inertia: links whose impossible inertia the plan was made
+  /// with (frontend/inertia_check.hpp), so that every reader rebuilds the same model.
+  std::vector<std::string> accept_inertia;
   // Not stored in the file: where it was read from, and this run's choice.
   std::string source;                     // the problem or trajectory file, for messages
   bool allow_out_of_range_locks = false;  // --allow-out-of-range-locks
 };
 
-/// The chain options (root, tip, --plane, --lock, --allow-out-of-range-locks) that rebuild the
-/// model; lock errors name `source` and its model.locks.
+/// The chain options (root, tip, --plane, --lock, --allow-out-of-range-locks, --accept-inertia)
+/// that rebuild the model; lock and inertia errors name `source` and its model block.
 ChainOptions chain_options(const ModelReference& model);
 
 struct TrajectoryDocument {

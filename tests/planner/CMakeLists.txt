@@ -45,6 +45,13 @@ add_test(NAME planner.plan_cli COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE
                                        $<TARGET_FILE:safeplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(planner.plan_cli PROPERTIES LABELS planner TIMEOUT 120)
 
+# Impossible inertias through safegen and safeplan: refused on the chain, accepted with the flag or
+# the problem-file key, recorded in the trajectory, and verify rebuilding the same model.
+add_test(NAME planner.accept_inertia
+         COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/accept_inertia_test.sh
+                 $<TARGET_FILE:safegen> $<TARGET_FILE:safeplan> ${PROJECT_SOURCE_DIR})
+set_tests_properties(planner.accept_inertia PROPERTIES LABELS planner TIMEOUT 300)
+
 # The example problems beyond the sagittal chain: the 3-D arm (with its ahead-of-time planner from
 # tests/aot) and the HOAP-3 3-D leg chain.
 add_test(NAME planner.plan_models

@@ -226,6 +226,27 @@ TEST(ProblemFile, LocksKeepFileOrder) {
   EXPECT_EQ(p.model.locks[2], std::make_pair(std::string("a_joint"), 0.0));
 }
 
+TEST(ProblemFile, AcceptedInertiasAreAListOfLinksInFileOrder) {
+  const Problem p = parse_text(
+      "model: {urdf: hoap3.urdf, root: l_sole, tip: r_sole, accept_inertia: [r_hand, l_hand]}");
+  EXPECT_EQ(p.model.accept_inertia, (std::vector<std::string>{"r_hand", "l_hand"}));
+  EXPECT_TRUE(parse_text(kModel).model.accept_inertia.empty());
+  const std::string prefix =
+      "model: {urdf: hoap3.urdf, root: l_sole, tip: r_sole, accept_inertia: ";
+  EXPECT_NE(user_error([&] {
+              parse_text(prefix + "r_hand}");
+            }).find("model.accept_inertia: expected a list of link names"),
+            std::string::npos);
+  EXPECT_NE(user_error([&] {
+              parse_text(prefix + "[r_hand, r_hand]}");
+            }).find("model.accept_inertia[1]: expected a link name not listed before"),
+            std::string::npos);
+  EXPECT_NE(user_error([&] {
+              parse_text(prefix + "[[r_hand]]}");
+            }).find("model.accept_inertia[0]: expected a link name"),
+            std::string::npos);
+}
+
 TEST(ProblemFile, UrdfResolvesRelativeToTheFileAndIsNormal) {
   const Problem p =
       parse_problem(YAML::Load("model: {urdf: ../hoap3/./hoap3.urdf, root: l_sole, tip: r_sole}"),

@@ -108,6 +108,20 @@ TEST_F(TrajectoryFile, RoundTripIsExact) {
   EXPECT_EQ(files, 2);
 }
 
+TEST_F(TrajectoryFile, AcceptedInertiasAreWrittenOnlyWhenThereAreAny) {
+  TrajectoryDocument doc = sample_document();
+  EXPECT_EQ(to_json(doc)["model"].count("accept_inertia"), 0u);  // older files stay as they were
+  doc.model.accept_inertia = {"gripper", "l_hand"};
+  const std::string file = path("traj.json");
+  write_trajectory_file(file, doc);
+  TrajectoryDocument back = read_trajectory_file(file);
+  EXPECT_EQ(back.model.accept_inertia, doc.model.accept_inertia);
+  EXPECT_EQ(chain_options(back.model).accept_inertia, doc.model.accept_inertia);
+  // The document as read holds the key too; cleared in the reference, it is not written back.
+  back.model.accept_inertia.clear();
+  EXPECT_EQ(to_json(back)["model"].count("accept_inertia"), 0u);
+}
+
 TEST_F(TrajectoryFile, WriteFailureIsAUserErrorAndLeavesNothing) {
   const std::string file = path("missing-dir/traj.json");
   try {
@@ -192,6 +206,15 @@ TEST_F(TrajectoryFile, MalformedFilesNameTheKey) {
          d["model"]["joints"] = {"a", "a"};
        },
        "model.joints[1]", ""},
+      {"accept_inertia_string", [](Json& d) { d["model"]["accept_inertia"] = "gripper"; },
+       "model.accept_inertia", "expected an array"},
+      {"accept_inertia_empty_name", [](Json& d) { d["model"]["accept_inertia"] = {""}; },
+       "model.accept_inertia[0]", "non-empty"},
+      {"accept_inertia_duplicate",
+       [](Json& d) {
+         d["model"]["accept_inertia"] = {"gripper", "gripper"};
+       },
+       "model.accept_inertia[1]", "again"},
       {"duration_zero", [](Json& d) { d["duration"] = 0.0; }, "duration", "> 0"},
       {"duration_negative", [](Json& d) { d["duration"] = -0.5; }, "duration", "> 0"},
       {"duration_string", [](Json& d) { d["duration"] = "fast"; }, "duration", "a number"},
