@@ -85,13 +85,6 @@ std::string exact_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-/// The names nearest to WANTED (a misspelling's likely meaning first), and how many there are.
-std::string nearest_of(const std::string& wanted, const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : nearest_names(wanted, names, 5)) out += (out.empty() ? "" : ", ") + n;
-  return out + " (" + std::to_string(names.size()) + " in all)";
-}
-
 Mat3<double> zero_matrix() {
   Mat3<double> z;
   for (double& v : z.m) v = 0.0;
@@ -150,7 +143,8 @@ class ChainBuilder {
     std::vector<std::string> names;
     for (const auto& [n, l] : model_.links_) names.push_back(n);
     throw UserError(describe(urdf_.path, flag, "a link of robot '" + model_.getName() + "'",
-                             "'" + name + "'", "the nearest links are " + nearest_of(name, names)));
+                             "'" + name + "'",
+                             "the nearest links are " + nearest_names_text(name, names)));
   }
 
   /// Joints from the root link to the tip link, in order, and whether each is crossed backwards.
@@ -193,10 +187,10 @@ class ChainBuilder {
         std::vector<std::string> names;
         for (const auto& [n, j] : model_.joints_)
           if (is_moving_type(j->type)) names.push_back(n);
-        throw UserError(describe(file, element,
-                                 "a moving joint of robot '" + model_.getName() + "'",
-                                 "no joint named '" + name + "'",
-                                 "the nearest moving joints are " + nearest_of(name, names)));
+        throw UserError(
+            describe(file, element, "a moving joint of robot '" + model_.getName() + "'",
+                     "no joint named '" + name + "'",
+                     "the nearest moving joints are " + nearest_names_text(name, names)));
       }
       if (!is_moving_type(joint->type))
         throw UserError(describe(file, element, "a revolute, continuous or prismatic joint",

@@ -58,4 +58,10 @@ std::vector<std::string> nearest_names(const std::string& word,
   return out;
 }
 
+std::string nearest_names_text(const std::string& wanted, const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : nearest_names(wanted, names, 5)) out += (out.empty() ? "" : ", ") + n;
+  return out + " (" + std::to_string(names.size()) + " in all)";
+}
+
 }  // namespace safemotion

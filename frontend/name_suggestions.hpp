@@ -18,4 +18,8 @@ std::vector<std::string> nearest_names(const std::string& word,
                                        const std::vector<std::string>& candidates,
                                        std::size_t count);
 
+/// The five names nearest to WANTED, comma-separated, and how many there are in all: "a, b, c
+/// (12 in all)", for a hint after "the nearest links are ".
+std::string nearest_names_text(const std::string& wanted, const std::vector<std::string>& names);
+
 }  // namespace safemotion
