@@ -2,6 +2,7 @@ add_library(safemotion_frontend
   errors.cpp
   urdf_loader.cpp
   urdf_validation.cpp
+  added_frames.cpp
   chain_builder.cpp
   model.cpp
   mirror_pairs.cpp

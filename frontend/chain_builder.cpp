@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "frontend/added_frames.hpp"
 #include "frontend/errors.hpp"
 #include "frontend/name_suggestions.hpp"
 
@@ -441,7 +442,8 @@ class ChainBuilder {
 }  // namespace
 
 Model build_chain(const LoadedUrdf& urdf, const ChainOptions& options) {
-  return ChainBuilder(urdf, options).build();
+  const LoadedUrdf extended = with_frames(urdf, options);  // URDF itself when there are none
+  return ChainBuilder(extended, options).build();
 }
 
 }  // namespace safemotion

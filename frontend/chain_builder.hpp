@@ -8,7 +8,9 @@
 
 namespace safemotion {
 
-/// Throws UserError (naming the file and the link or joint) when the chain cannot be built.
+/// OPTIONS.frames are added to (a copy of) the URDF first (frontend/added_frames.hpp), so the
+/// root and tip may name them. Throws UserError (naming the file and the link or joint) when the
+/// chain cannot be built.
 Model build_chain(const LoadedUrdf& urdf, const ChainOptions& options);
 
 }  // namespace safemotion

@@ -2,6 +2,7 @@
 // constants only, no working memory. Built once by build_chain(); read by every algorithm.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,22 @@ struct LockedJoint {
   bool prismatic = false;     // its value is in metres (else radians)
 };
 
+/// A frame added to the URDF before the chain is built (a problem file's `frames:`, safegen's
+/// --frame): a massless link NAME attached to PARENT (a URDF link or another added frame) by a
+/// fixed joint "frame:NAME" with the origin xyz, rpy, exactly as a hand-written <link> and
+/// <joint type="fixed"> would be. It lets model.root and model.tip (and so the soles, given in
+/// their frames) sit where the URDF has no link.
+struct FrameSpec {
+  std::string name, parent;
+  std::array<double, 3> xyz{};  // metres, in the parent's frame
+  std::array<double, 3> rpy{};  // radians, URDF's fixed-axis roll, pitch, yaw
+
+  bool operator==(const FrameSpec& o) const {
+    return name == o.name && parent == o.parent && xyz == o.xyz && rpy == o.rpy;
+  }
+  bool operator!=(const FrameSpec& o) const { return !(*this == o); }
+};
+
 struct ChainOptions {
   std::string root, tip;
   bool sagittal = false;                              // --plane sagittal
@@ -61,6 +78,12 @@ struct ChainOptions {
   /// --allow-out-of-range-locks: hold a joint outside its URDF <limit> range anyway. Off, that is
   /// a user error: the lumped dynamics would be those of a posture the robot cannot take.
   bool allow_out_of_range_locks = false;
+  /// Frames added to the URDF first (frontend/added_frames.hpp), so root and tip may name them.
+  std::vector<FrameSpec> frames{};
+  /// Where `frames` were written, for messages: empty for the command line (--frame NAME=...),
+  /// else the file, and in FRAMES_KEY the key that holds them ("frames" in a problem file,
+  /// "model.frames" in a trajectory file).
+  std::string frames_file{}, frames_key{};
 };
 
 struct Model {

@@ -16,6 +16,7 @@ target_compile_definitions(safemotion_test_kernels INTERFACE SAFEMOTION_SOURCE_D
 
 add_subdirectory(tools)
 add_subdirectory(performance)
+add_subdirectory(frontend)
 add_subdirectory(correctness)
 add_subdirectory(error)
 add_subdirectory(enclosure)
