@@ -382,10 +382,11 @@ DocumentConstraints problem_document_constraints(const Problem& problem,
     return locks;
   };
   if (!same_urdf || a.root != b.root || a.tip != b.tip || a.plane != b.plane ||
-      sorted(a.locks) != sorted(b.locks))
+      sorted(a.locks) != sorted(b.locks) || a.frames != b.frames)
     throw UserError(describe(problem.source, "model",
                              "the trajectory's model (" + mk.model.urdf_path + ", root " + b.root +
-                                 ", tip " + b.tip + ", plane " + b.plane + ", its locks)",
+                                 ", tip " + b.tip + ", plane " + b.plane +
+                                 ", its locks and frames)",
                              a.urdf + ", root " + a.root + ", tip " + a.tip + ", plane " + a.plane,
                              "verify a trajectory against the problem it was planned from"));
   check_problem_against_model(problem, *mk.kernels);

@@ -1,6 +1,7 @@
 #include "runtime/problem/problem_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -359,6 +360,34 @@ ModelReference parse_model(const Reader& r, const Value& v, const std::string& b
   return model;
 }
 
+// [a, b, c]: three finite numbers.
+std::array<double, 3> parse_triple(const Reader& r, const Value& v, const std::string& expected) {
+  if (!v.node.IsSequence() || v.node.size() != 3) r.fail(v, expected);
+  std::array<double, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i)
+    out[i] = r.number(Value{v.node[i], v.node[i].Mark(), v.path + "[" + std::to_string(i) + "]"});
+  return out;
+}
+
+// frames: { NAME: { parent: LINK, xyz: [x, y, z], rpy: [r, p, y] } }. Parents, name clashes and
+// cycles need the URDF: the chain builder checks them (frontend/added_frames.hpp).
+std::vector<FrameSpec> parse_frames(const Reader& r, const Value& v) {
+  const Block b(r, v, {}, "a mapping from frame names to {parent, xyz, rpy}");
+  std::vector<FrameSpec> out;
+  for (std::size_t i = 0; i < b.entries().size(); ++i) {
+    const Block f(r, b.entries()[i], {"parent", "xyz", "rpy"},
+                  "a mapping with parent (a link or frame), xyz (metres) and rpy (radians)");
+    FrameSpec spec;
+    spec.name = b.name(i);
+    spec.parent = r.text(f.require("parent", "a link or frame name"), "a link or frame name");
+    if (const Value* x = f.find("xyz")) spec.xyz = parse_triple(r, *x, "[x, y, z] (metres)");
+    if (const Value* x = f.find("rpy"))
+      spec.rpy = parse_triple(r, *x, "[roll, pitch, yaw] (radians)");
+    out.push_back(std::move(spec));
+  }
+  return out;
+}
+
 void parse_trajectory(const Reader& r, const Value& v, Problem& p) {
   const Block b(r, v, {"degree", "control_points", "cyclic"});
   if (const Value* degree = b.find("degree")) p.degree = r.integer(*degree, 1, kMaxDegree);
@@ -603,13 +632,15 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   const Reader r(source);
   const Block top(
       r, Value{doc, doc.Mark(), kDocument},
-      {"model", "trajectory", "boundary", "duration", "limits", "zmp", "contact", "swing",
+      {"model", "frames", "trajectory", "boundary", "duration", "limits", "zmp", "contact", "swing",
        "clearance", "cost", "discretisation", "solver", "seed", "mirror", "mirror_tolerance"},
       "a mapping (the problem's keys)");
   Problem p;
   p.source = source;
   p.model = parse_model(r, top.require("model", "a mapping with urdf, root and tip"), base_dir);
   p.model.source = source;
+  p.model.frames_key = "frames";
+  if (const Value* v = top.find("frames")) p.model.frames = parse_frames(r, *v);
   if (const Value* v = top.find("trajectory")) parse_trajectory(r, *v, p);
   if (const Value* v = top.find("boundary")) parse_boundary(r, *v, p);
   check_end_conditions(r, top.find("trajectory"), Value{doc, doc.Mark(), kDocument}, p);

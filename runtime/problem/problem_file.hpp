@@ -2,6 +2,11 @@
 //
 //   model:          { urdf: PATH (relative to this file), root: LINK, tip: LINK,
 //                     plane: sagittal | none, locks: { JOINT: RAD, ... } }      (required)
+//   frames:         { NAME: { parent: LINK, xyz: [X, Y, Z], rpy: [R, P, Y] }, ... }
+//                   massless links added to the URDF on fixed joints (xyz metres and rpy
+//                   radians in the parent's frame, default 0), so model.root and model.tip
+//                   (and the soles, given in their frames) may name them; PARENT is a URDF link
+//                   or another frame (any order, no cycles); recorded in the trajectory file
 //   trajectory:     { degree: P >= 1, control_points: N >= P + 1,
 //                     cyclic: mirror | periodic | none }
 //                   mirror: q(T) = M q(0) (positions, the paper's; M swaps left and right);
@@ -58,9 +63,9 @@
 // known, and the full key path, e.g.
 //   "step.yaml:12:11: duration: expected [min, max] with 0 < min < max (seconds), got [2, 1]"
 //   "step.yaml:20:3: discretisation.splts: unknown key; hint: did you mean splits?"
-// Checks that need the built model (joint names in `locks` and `limits` exist in the chain,
-// each lock within its joint's URDF range unless --allow-out-of-range-locks, zmp.y only for a
-// 3-D chain, limits merged with the URDF's) are the caller's.
+// Checks that need the built model (frame parents and names, joint names in `locks` and `limits`
+// exist in the chain, each lock within its joint's URDF range unless --allow-out-of-range-locks,
+// zmp.y only for a 3-D chain, limits merged with the URDF's) are the caller's.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

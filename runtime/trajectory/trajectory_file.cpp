@@ -1,5 +1,7 @@
 #include "runtime/trajectory/trajectory_file.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <stdexcept>
 
 #include "frontend/errors.hpp"
+#include "frontend/name_suggestions.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion {
@@ -104,6 +107,41 @@ class Validator {
   std::string source_;
 };
 
+std::array<double, 3> parse_triple(const Validator& val, const Json& v, const std::string& key) {
+  val.array(v, key);
+  if (v.size() != 3) val.fail(key, "an array of 3 numbers", describe_value(v));
+  std::array<double, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i)
+    out[i] = val.number(v[i], key + "[" + std::to_string(i) + "]");
+  return out;
+}
+
+/// model.frames: { NAME: { parent, xyz, rpy } }, the problem file's frames as planned. Strict
+/// (unlike the rest of "model", no unknown keys kept): a misspelt key would silently move a sole.
+std::vector<FrameSpec> parse_frames(const Validator& val, const Json& frames) {
+  val.object(frames, "model.frames");
+  std::vector<FrameSpec> out;
+  for (const auto& [name, f] : frames.items()) {
+    const std::string key = "model.frames." + name;
+    if (name.empty()) val.fail("model.frames", "frame names", "an empty name");
+    val.object(f, key);
+    const std::vector<std::string> known = {"parent", "xyz", "rpy"};
+    for (const auto& [field, value] : f.items())
+      if (std::find(known.begin(), known.end(), field) == known.end()) {
+        const std::string near = suggestion(field, known);
+        val.fail(key + "." + field, "one of parent, xyz, rpy", "an unknown key",
+                 near.empty() ? "" : "did you mean " + near + "?");
+      }
+    FrameSpec spec;
+    spec.name = name;
+    spec.parent = val.string(val.member(f, key, "parent"), key + ".parent", true);
+    if (f.contains("xyz")) spec.xyz = parse_triple(val, f["xyz"], key + ".xyz");
+    if (f.contains("rpy")) spec.rpy = parse_triple(val, f["rpy"], key + ".rpy");
+    out.push_back(std::move(spec));
+  }
+  return out;
+}
+
 ModelReference parse_model(const Validator& val, const Json& m) {
   val.object(m, "model");
   ModelReference model;
@@ -129,6 +167,8 @@ ModelReference parse_model(const Validator& val, const Json& m) {
       val.fail(key, "a joint name not listed before", "\"" + name + "\" again");
     model.joints.push_back(std::move(name));
   }
+  if (const auto frames = m.find("frames"); frames != m.end())
+    model.frames = parse_frames(val, *frames);
   return model;
 }
 
@@ -233,6 +273,9 @@ ChainOptions chain_options(const ModelReference& model) {
   options.locks = model.locks;
   options.locks_file = model.source;
   options.allow_out_of_range_locks = model.allow_out_of_range_locks;
+  options.frames = model.frames;
+  options.frames_file = model.source;
+  options.frames_key = model.frames_key;
   return options;
 }
 
@@ -291,6 +334,12 @@ Json to_json(const TrajectoryDocument& doc) {
   Json locks = Json::object();
   for (const auto& [name, value] : doc.model.locks) locks[name] = value;
   model["locks"] = std::move(locks);
+  if (!doc.model.frames.empty()) {
+    Json frames = Json::object();
+    for (const FrameSpec& f : doc.model.frames)
+      frames[f.name] = {{"parent", f.parent}, {"xyz", f.xyz}, {"rpy", f.rpy}};
+    model["frames"] = std::move(frames);
+  }
   model["joints"] = doc.model.joints;
   append_missing(model, sub("model"));
 

@@ -3,7 +3,9 @@
 //   { "format": "safemotion-trajectory/1",
 //     "model": { "urdf": PATH (relative to this file), "root": LINK, "tip": LINK, "plane":
 //     "sagittal" | "none",
-//                "locks": { JOINT: RAD, ... }, "joints": [ JOINT, ... ] },   // chain order
+//                "locks": { JOINT: RAD, ... }, "joints": [ JOINT, ... ],   // chain order
+//                "frames": { NAME: { "parent": LINK, "xyz": [X, Y, Z], "rpy": [R, P, Y] }, ... }
+//              },   // "frames" only when the problem added some (frontend/added_frames.hpp)
 //     "duration": SECONDS,
 //     "spline": { "degree": P, "knots": [ ... ],  // the full clamped uniform knot vector
 //                 "control_points": [ [ ... ], ... ] },  // one array per joint, all n of them
@@ -41,13 +43,16 @@ struct ModelReference {
   std::string plane = "none";                         // "sagittal" or "none"
   std::vector<std::pair<std::string, double>> locks;  // --lock NAME=VALUE, in file order
   std::vector<std::string> joints;                    // chain order, URDF names
+  std::vector<FrameSpec> frames;  // added to the URDF before the chain is built, in file order
   // Not stored in the file: where it was read from, and this run's choice.
-  std::string source;                     // the problem or trajectory file, for messages
-  bool allow_out_of_range_locks = false;  // --allow-out-of-range-locks
+  std::string source;                       // the problem or trajectory file, for messages
+  std::string frames_key = "model.frames";  // where `source` holds the frames ("frames" in a
+                                            // problem file), for messages
+  bool allow_out_of_range_locks = false;    // --allow-out-of-range-locks
 };
 
-/// The chain options (root, tip, --plane, --lock, --allow-out-of-range-locks) that rebuild the
-/// model; lock errors name `source` and its model.locks.
+/// The chain options (root, tip, --plane, --lock, frames, --allow-out-of-range-locks) that rebuild
+/// the model; lock and frame errors name `source` and its model.locks or frames key.
 ChainOptions chain_options(const ModelReference& model);
 
 struct TrajectoryDocument {

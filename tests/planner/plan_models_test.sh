@@ -5,6 +5,10 @@
 #     the safe time-minimum plan is certified and `safeplan verify` agrees;
 #   - models/test/arm3d_reach_rest.yaml, the same reach from rest to rest with the base joint's
 #     start posture given: certified, verified (with its rest condition), j1 = 0.12 at s = 0;
+#   - models/hoap3/step5cm_frames.yaml, the 5 cm step with its soles as problem-file frames
+#     (kernels compiled just in time, about 2 s): certified, verified (also against its problem,
+#     and refused against one whose frame moved), and the very plan of step5cm.yaml: the same
+#     chain under other root and tip names gives the same trajectory and the same evaluation;
 #   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D physical step (ZMP in the sole polygon,
 #     friction pyramid, swing-sole clearance, lift and flat ends): one iteration is exit 1 with
 #     max_iterations and no file; the full solve (about 10 s) is certified, and verify agrees.
@@ -34,6 +38,31 @@ elif ! grep -q '"rest_velocity"' "$work/verify_rest.json"; then
   echo "FAIL: arm3d_reach_rest: verify did not check the rest condition"; status=1
 elif ! "$arm_planner" eval "$work/rest.json" --s 0 | grep -A1 '"q": \[' | grep -q '^ *0.12,$'; then
   echo "FAIL: arm3d_reach_rest: j1 does not start at 0.12"; status=1
+fi
+
+if ! "$safeplan" plan "$src/models/hoap3/step5cm_frames.yaml" -o "$work/frames.json" >"$work/out" 2>&1; then
+  echo "FAIL: step5cm_frames did not plan"; cat "$work/out"; status=1
+elif ! grep -q "certified   yes" "$work/out"; then
+  echo "FAIL: step5cm_frames is not certified"; cat "$work/out"; status=1
+elif ! grep -q '"frames"' "$work/frames.json"; then
+  echo "FAIL: step5cm_frames: the trajectory file does not record the frames"; status=1
+elif ! "$safeplan" verify "$work/frames.json" >/dev/null 2>"$work/verify.err"; then
+  echo "FAIL: safeplan verify rejects step5cm_frames's plan"; cat "$work/verify.err"; status=1
+elif ! "$safeplan" verify "$work/frames.json" --problem "$src/models/hoap3/step5cm_frames.yaml" \
+  >/dev/null 2>"$work/verify.err"; then
+  echo "FAIL: verify --problem rejects step5cm_frames's plan"; cat "$work/verify.err"; status=1
+elif ! "$safeplan" plan "$src/models/hoap3/step5cm.yaml" -o "$work/plain.json" >/dev/null 2>&1; then
+  echo "FAIL: step5cm did not plan"; status=1
+elif ! diff <("$safeplan" eval "$work/frames.json" --s 0.4) <("$safeplan" eval "$work/plain.json" --s 0.4); then
+  echo "FAIL: step5cm_frames: not the plan of step5cm.yaml (same chain, other names)"; status=1
+fi
+sed -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" -e "0,/-0.04]/s//-0.05]/" \
+  "$src/models/hoap3/step5cm_frames.yaml" >"$work/moved_frame.yaml"
+"$safeplan" verify "$work/frames.json" --problem "$work/moved_frame.yaml" >/dev/null 2>"$work/verify.err"
+code=$?
+if [ "$code" -ne 2 ] || ! grep -q "its locks and frames" "$work/verify.err"; then
+  echo "FAIL: verify --problem with a moved frame: exit $code, expected 2 naming the frames"
+  cat "$work/verify.err"; status=1
 fi
 
 "$safeplan" plan "$src/models/hoap3/step5cm_3d.yaml" --max-iter 1 -o "$work/step3d.json" \

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <filesystem>
 #include <iterator>
 #include <string>
@@ -303,6 +304,27 @@ TEST(ProblemFile, DefaultControlPointsTooFewForRest) {
       << acceleration;
 }
 
+// frames: in file order, xyz and rpy 0 unless given; the key path they came from is kept for the
+// chain builder's messages (a parent that is not a link is only known once the URDF is read).
+TEST(ProblemFile, FramesAreReadInOrderWithDefaults) {
+  const Problem p = parse_text(
+      "model: {urdf: hoap3.urdf, root: stance, tip: swing}\n"
+      "frames:\n"
+      "  swing: {parent: r_foot, xyz: [0.01, -0.0, -0.04], rpy: [0.1, -0.2, 0.3]}\n"
+      "  stance: {parent: l_foot}\n");
+  ASSERT_EQ(p.model.frames.size(), 2u);
+  EXPECT_EQ(p.model.frames[0].name, "swing");
+  EXPECT_EQ(p.model.frames[0].parent, "r_foot");
+  EXPECT_EQ(p.model.frames[0].xyz, (std::array<double, 3>{0.01, -0.0, -0.04}));
+  EXPECT_EQ(p.model.frames[0].rpy, (std::array<double, 3>{0.1, -0.2, 0.3}));
+  EXPECT_EQ(p.model.frames[1].name, "stance");
+  EXPECT_EQ(p.model.frames[1].xyz, (std::array<double, 3>{0.0, 0.0, 0.0}));
+  EXPECT_EQ(p.model.frames[1].rpy, (std::array<double, 3>{0.0, 0.0, 0.0}));
+  EXPECT_EQ(p.model.frames_key, "frames");
+  EXPECT_EQ(p.model.source, "inline.yaml");
+  EXPECT_TRUE(parse_text(kModel).model.frames.empty());
+}
+
 TEST(ProblemFile, FileThatCannotBeRead) {
   const std::string missing = kProblemsDir + "/does_not_exist.yaml";
   const std::string message = user_error([&] { read_problem_file(missing); });
@@ -369,6 +391,15 @@ const Malformed kMalformed[] = {
     {"model_plane_unknown", "model.plane: expected one of sagittal or none, got 'coronal'"},
     {"model_not_mapping", "model: expected a mapping, got '../../../../models/hoap3/hoap3.urdf'"},
     {"model_lock_not_number", "model.locks.l_hip_yaw: expected a number, got 'straight'"},
+    {"frames_not_mapping",
+     "frames: expected a mapping from frame names to {parent, xyz, rpy}, got [stance_sole]"},
+    {"frames_missing_parent",
+     "frames.stance_sole.parent: expected a link or frame name, got nothing (the key is missing)"},
+    {"frames_unknown_key", "frames.stance_sole.xzy: unknown key; hint: did you mean xyz?"},
+    {"frames_xyz_two_numbers",
+     "frames.stance_sole.xyz: expected [x, y, z] (metres), got [0.0, -0.04]"},
+    {"frames_rpy_not_finite",
+     "frames.stance_sole.rpy[1]: expected a number, got '.nan'; hint: numbers must be finite"},
     {"limits_lower_above_upper", "limits.l_knee: expected lower < upper, got lower 1, upper 0.5"},
     {"limits_negative_velocity", "limits.all.velocity: expected a number > 0 (rad/s or m/s), got -5"},
     {"limits_unknown_field", "limits.l_knee.efort: unknown key; hint: did you mean effort?"},

@@ -65,6 +65,24 @@ class TrajectoryFile : public ::testing::Test {
   fs::path dir_;
 };
 
+// model.frames, written only when there are frames (older files and tools see no new key), reads
+// back as written and rebuilds the same chain options, naming the trajectory file in messages.
+TEST_F(TrajectoryFile, FramesRoundTrip) {
+  TrajectoryDocument doc = sample_document();
+  EXPECT_FALSE(to_json(doc)["model"].contains("frames"));
+  doc.model.frames = {{"swing", "r_foot", {0.01, -0.0, -0.04}, {0.1, -0.2, 0.3}},
+                      {"stance", "l_foot", {0, 0, -0.04}, {0, 0, 0}}};
+  const std::string file = path("frames.json");
+  write_trajectory_file(file, doc);
+  const TrajectoryDocument back = read_trajectory_file(file);
+  EXPECT_EQ(back.model.frames, doc.model.frames);
+  EXPECT_TRUE(std::signbit(back.model.frames[0].xyz[1]));
+  const ChainOptions options = chain_options(back.model);
+  EXPECT_EQ(options.frames, doc.model.frames);
+  EXPECT_EQ(options.frames_file, file);
+  EXPECT_EQ(options.frames_key, "model.frames");
+}
+
 TEST_F(TrajectoryFile, RoundTripIsExact) {
   const TrajectoryDocument doc = sample_document();
   const std::string file = path("traj.json");
@@ -187,6 +205,30 @@ TEST_F(TrajectoryFile, MalformedFilesNameTheKey) {
       {"lock_not_number", [](Json& d) { d["model"]["locks"]["l_hip_yaw"] = "a"; },
        "model.locks.l_hip_yaw", "expected a number"},
       {"joints_empty", [](Json& d) { d["model"]["joints"] = Json::array(); }, "model.joints", ""},
+      {"frames_not_object", [](Json& d) { d["model"]["frames"] = Json::array(); }, "model.frames",
+       "expected an object"},
+      {"frame_not_object", [](Json& d) { d["model"]["frames"]["sole"] = "l_foot"; },
+       "model.frames.sole", "expected an object"},
+      {"frame_parent_missing",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"xyz", {0, 0, -0.04}}};
+       },
+       "model.frames.sole.parent", "the key is missing"},
+      {"frame_unknown_key",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"parent", "l_foot"}, {"rpi", {0, 0, 0}}};
+       },
+       "model.frames.sole.rpi", "did you mean rpy?"},
+      {"frame_xyz_length",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"parent", "l_foot"}, {"xyz", {0, -0.04}}};
+       },
+       "model.frames.sole.xyz", "an array of 3 numbers"},
+      {"frame_rpy_not_number",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"parent", "l_foot"}, {"rpy", {0, "pi", 0}}};
+       },
+       "model.frames.sole.rpy[1]", "a number"},
       {"joints_duplicate",
        [](Json& d) {
          d["model"]["joints"] = {"a", "a"};

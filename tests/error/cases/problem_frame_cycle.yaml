@@ -1,0 +1,20 @@
+# models/hoap3/step5cm.yaml with its soles as frames that hang from each other instead of from a
+# link: no place in the URDF tree (safeplan_cases.txt).
+model:
+  urdf: ../../../models/hoap3/hoap3.urdf
+  root: stance_sole
+  tip: r_sole
+  plane: sagittal
+frames:
+  stance_sole: {parent: sole_mount, xyz: [0.0, 0.0, -0.04]}
+  sole_mount: {parent: stance_sole}
+trajectory:
+  degree: 3
+  control_points: 4
+  cyclic: mirror
+boundary:
+  start: {x: -0.05, z: 0.0, pitch: 0.0}
+  end: {x: 0.05, z: 0.0, pitch: 0.0}
+duration: [0.01, 3.0]
+zmp:
+  x: [-0.04, 0.068]
