@@ -4,12 +4,13 @@
 # safemotion_kernel_library(NAME DIR): a static library NAME_kernels from the files safegen
 #   wrote into DIR (NAME.h and the NAME_*.cpp kernels).
 # safemotion_generate_kernels(NAME URDF u ROOT r TIP t [PLANE sagittal] [LOCKS j=v ...]
-#   OUTPUT_DIR d): runs safegen at build time (again only when the URDF or safegen changed)
+#   [FRAMES name=parent:x,y,z[:r,p,y] ...] OUTPUT_DIR d): runs safegen at build time (again only when the URDF or safegen changed)
 #   and builds NAME_kernels from the result.
 # safemotion_kernel_registry(FILE KERNELS a b ...): writes FILE, the source that defines
 #   shipped_kernels() (runtime/kernels/kernel_set.hpp) as the kernel sets a, b, ...; the program that
 #   compiles it links their libraries.
-# safemotion_add_planner(NAME URDF u ROOT r TIP t [PLANE sagittal] [LOCKS j=v ...]): the
+# safemotion_add_planner(NAME URDF u ROOT r TIP t [PLANE sagittal] [LOCKS j=v ...]
+#   [FRAMES name=parent:x,y,z[:r,p,y] ...]): the
 #   executable NAME, safeplan's command line with this robot's kernels as well as the shipped
 #   ones (docs/AOT.md).
 #
@@ -35,7 +36,7 @@ function(safemotion_kernel_library NAME DIR)
 endfunction()
 
 function(safemotion_generate_args OUT)
-  cmake_parse_arguments(ARG "" "NAME;URDF;ROOT;TIP;PLANE" "LOCKS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;URDF;ROOT;TIP;PLANE" "LOCKS;FRAMES" ${ARGN})
   set(args generate ${ARG_URDF} --root ${ARG_ROOT} --tip ${ARG_TIP} --name ${ARG_NAME})
   if(ARG_PLANE)
     list(APPEND args --plane ${ARG_PLANE})
@@ -43,14 +44,17 @@ function(safemotion_generate_args OUT)
   foreach(lock IN LISTS ARG_LOCKS)
     list(APPEND args --lock ${lock})
   endforeach()
+  foreach(frame IN LISTS ARG_FRAMES)
+    list(APPEND args --frame ${frame})
+  endforeach()
   set(${OUT} ${args} PARENT_SCOPE)
 endfunction()
 
 function(safemotion_generate_kernels NAME)
-  cmake_parse_arguments(ARG "" "URDF;ROOT;TIP;PLANE;OUTPUT_DIR" "LOCKS" ${ARGN})
+  cmake_parse_arguments(ARG "" "URDF;ROOT;TIP;PLANE;OUTPUT_DIR" "LOCKS;FRAMES" ${ARGN})
   cmake_path(ABSOLUTE_PATH ARG_URDF BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   safemotion_generate_args(args NAME ${NAME} URDF ${ARG_URDF} ROOT ${ARG_ROOT} TIP ${ARG_TIP}
-                           PLANE "${ARG_PLANE}" LOCKS ${ARG_LOCKS})
+                           PLANE "${ARG_PLANE}" LOCKS ${ARG_LOCKS} FRAMES ${ARG_FRAMES})
   safemotion_kernel_sources(${NAME} ${ARG_OUTPUT_DIR} sources)
   # Depending on the safegen target reruns it when safegen is rebuilt (or reinstalled).
   add_custom_command(
@@ -74,7 +78,7 @@ function(safemotion_kernel_registry FILE)
 endfunction()
 
 function(safemotion_add_planner NAME)
-  cmake_parse_arguments(ARG "" "URDF;ROOT;TIP;PLANE" "LOCKS" ${ARGN})
+  cmake_parse_arguments(ARG "" "URDF;ROOT;TIP;PLANE" "LOCKS;FRAMES" ${ARGN})
   foreach(required URDF ROOT TIP)
     if(NOT ARG_${required})
       message(FATAL_ERROR "safemotion_add_planner(${NAME}): ${required} is required "
@@ -83,7 +87,7 @@ function(safemotion_add_planner NAME)
   endforeach()
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "safemotion_add_planner(${NAME}): unexpected arguments "
-                        "'${ARG_UNPARSED_ARGUMENTS}'; expected URDF, ROOT, TIP, PLANE, LOCKS")
+                        "'${ARG_UNPARSED_ARGUMENTS}'; expected URDF, ROOT, TIP, PLANE, LOCKS, FRAMES")
   endif()
   cmake_path(ABSOLUTE_PATH ARG_URDF BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   if(NOT EXISTS ${ARG_URDF})
@@ -98,7 +102,7 @@ function(safemotion_add_planner NAME)
   endif()
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/safemotion/${NAME})
   safemotion_generate_kernels(${kernels} URDF ${ARG_URDF} ROOT ${ARG_ROOT} TIP ${ARG_TIP}
-    PLANE "${ARG_PLANE}" LOCKS ${ARG_LOCKS} OUTPUT_DIR ${dir}/kernels)
+    PLANE "${ARG_PLANE}" LOCKS ${ARG_LOCKS} FRAMES ${ARG_FRAMES} OUTPUT_DIR ${dir}/kernels)
   safemotion_kernel_registry(${dir}/kernel_registry.cpp
     KERNELS ${kernels} ${SAFEMOTION_SHIPPED_KERNELS})
   add_executable(${NAME} ${dir}/kernel_registry.cpp)

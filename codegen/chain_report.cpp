@@ -81,6 +81,15 @@ std::string chain_summary(const Model& m) {
              (l.prismatic ? " m (" : " rad (") + l.reason + (l.on_chain ? ", on the chain" : "") +
              (l.out_of_range ? ", outside its range: --allow-out-of-range-locks" : "") + ")\n";
   }
+  if (!m.options.frames.empty()) {
+    out += "\nadded frames (massless, on fixed joints; the URDF unchanged):\n";
+    for (const FrameSpec& f : m.options.frames) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " at xyz (%.6g %.6g %.6g) m, rpy (%.6g %.6g %.6g) rad\n",
+                    f.xyz[0], f.xyz[1], f.xyz[2], f.rpy[0], f.rpy[1], f.rpy[2]);
+      out += "  " + shown(f.name) + " on " + shown(f.parent) + buf;
+    }
+  }
   std::vector<std::string> names;
   for (const ChainJoint& j : m.joints) names.push_back(j.name);
   const MirrorPairing pairs = pair_mirror_joints(names);
@@ -154,18 +163,25 @@ nlohmann::json chain_json(const Model& m) {
                       {"com", vec_json(b.com)},
                       {"inertia", b.inertia_com.m},
                       {"links", b.links}});
-  return {{"urdf", m.urdf_path},
-          {"robot", m.robot_name},
-          {"root", m.options.root},
-          {"tip", m.options.tip},
-          {"planar", m.planar},
-          {"gravity", m.gravity},
-          {"total_mass", m.total_mass()},
-          {"joints", joints},
-          {"locked", locked},
-          {"mirror", mirror_json(m)},
-          {"merged_fixed", m.merged_fixed},
-          {"bodies", bodies}};
+  nlohmann::json out = {{"urdf", m.urdf_path},
+                        {"robot", m.robot_name},
+                        {"root", m.options.root},
+                        {"tip", m.options.tip},
+                        {"planar", m.planar},
+                        {"gravity", m.gravity},
+                        {"total_mass", m.total_mass()},
+                        {"joints", joints},
+                        {"locked", locked},
+                        {"mirror", mirror_json(m)},
+                        {"merged_fixed", m.merged_fixed},
+                        {"bodies", bodies}};
+  if (!m.options.frames.empty()) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (const FrameSpec& f : m.options.frames)
+      frames.push_back({{"name", f.name}, {"parent", f.parent}, {"xyz", f.xyz}, {"rpy", f.rpy}});
+    out["frames"] = frames;
+  }
+  return out;
 }
 
 nlohmann::json evaluation_json(const Model& m, const codegen::Program& program,

@@ -1,5 +1,6 @@
 #include "codegen/cli_common.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -29,6 +30,11 @@ void ChainArgs::add_to(CLI::App& command) {
   command.add_option("--plane", plane, "keep only the chain joints whose axis is the root y axis")
       ->check(CLI::IsMember({"sagittal"}));
   command.add_option("--lock", locks, "lock a joint at a value: JOINT=RAD (or metres); repeatable");
+  command.add_option("--frame", frames,
+                     "add a frame (a massless link on a fixed joint) usable as --root or --tip: "
+                     "NAME=PARENT:X,Y,Z[:ROLL,PITCH,YAW], metres and radians in PARENT's frame "
+                     "(a link or an earlier --frame), as a problem file's frames: block; "
+                     "repeatable");
   command.add_flag("--allow-out-of-range-locks", allow_out_of_range_locks,
                    "hold joints outside their URDF <limit> range (a posture the robot cannot "
                    "take); refused otherwise");
@@ -48,7 +54,53 @@ ChainOptions ChainArgs::options() const {
                       "': expected JOINT=VALUE with a finite number, e.g. --lock l_hip_roll=0.1");
     o.locks.emplace_back(lock.substr(0, eq), value);
   }
+  for (const std::string& frame : frames) o.frames.push_back(parse_frame_flag(frame));
   return o;
+}
+
+FrameSpec parse_frame_flag(const std::string& text) {
+  const std::string form =
+      "NAME=PARENT:X,Y,Z[:ROLL,PITCH,YAW] (metres, radians), e.g. --frame "
+      "l_sole=l_ankle:0.04,0,-0.07";
+  const std::string usage = "expected " + form;
+  const size_t eq = text.find('=');
+  const size_t last = text.rfind(':');
+  if (eq == std::string::npos || eq == 0 || last == std::string::npos || last < eq)
+    throw UserError("--frame '" + text + "': " + usage);
+  FrameSpec f;
+  f.name = text.substr(0, eq);
+  const std::string flag = "--frame " + f.name;
+  auto triple = [&](const std::string& s, const char* what) {
+    const std::vector<double> v = parse_number_list(s, flag + " " + what);
+    if (v.size() != 3)
+      throw UserError(flag + " " + what + ": expected 3 numbers, got " + std::to_string(v.size()) +
+                      " in '" + s + "'; hint: " + form);
+    return std::array<double, 3>{v[0], v[1], v[2]};
+  };
+  // The numbers are the one or two last ':' fields (a link name may itself contain ':'): the
+  // field before the last is the xyz when it is a list of numbers.
+  std::string parent = text.substr(eq + 1, last - eq - 1);
+  const std::string tail = text.substr(last + 1);
+  const size_t before = parent.rfind(':');
+  bool with_rpy = false;
+  if (before != std::string::npos) {
+    try {
+      parse_number_list(parent.substr(before + 1), flag);
+      with_rpy = true;
+    } catch (const UserError&) {
+      // not numbers: a ':' inside the parent's name
+    }
+  }
+  if (with_rpy) {
+    f.xyz = triple(parent.substr(before + 1), "xyz");
+    f.rpy = triple(tail, "rpy");
+    parent.erase(before);
+  } else {
+    f.xyz = triple(tail, "xyz");
+  }
+  if (parent.empty()) throw UserError("--frame '" + text + "': " + usage + " (no PARENT)");
+  f.parent = parent;
+  return f;
 }
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& flag) {

@@ -15,11 +15,17 @@ namespace safemotion {
 struct ChainArgs {
   std::string urdf, root, tip, plane;
   std::vector<std::string> locks;
+  std::vector<std::string> frames;  // --frame NAME=PARENT:X,Y,Z[:ROLL,PITCH,YAW]
   bool allow_out_of_range_locks = false;
 
   void add_to(CLI::App& command);
-  ChainOptions options() const;  // throws UserError for a malformed --lock
+  ChainOptions options() const;  // throws UserError for a malformed --lock or --frame
 };
+
+/// One --frame value, NAME=PARENT:X,Y,Z[:ROLL,PITCH,YAW] (metres, radians; the parent's frame):
+/// the problem file's frames.NAME {parent, xyz, rpy}. The numbers are taken from the end, so a
+/// parent name may hold ':'. Throws UserError on anything else.
+FrameSpec parse_frame_flag(const std::string& text);
 
 /// "a,b,c" -> numbers; throws UserError naming FLAG on anything that is not a finite number.
 std::vector<double> parse_number_list(const std::string& text, const std::string& flag);

@@ -40,6 +40,7 @@ std::string normalised_command(const ChainArgs& a, const std::string& name) {
                   " --root " + a.root + " --tip " + a.tip;
   if (!a.plane.empty()) c += " --plane " + a.plane;
   for (const std::string& l : a.locks) c += " --lock " + l;
+  for (const std::string& f : a.frames) c += " --frame " + f;
   if (a.allow_out_of_range_locks) c += " --allow-out-of-range-locks";
   return c + " --name " + name + " -o DIR";
 }

@@ -60,6 +60,12 @@ std::string emit_manifest(const KernelSource& k, const Model& m) {
                                      {"files",
                                       {k.name + ".h", k.name + "_values.cpp",
                                        k.name + "_jacobian.cpp", k.name + "_interval.cpp"}}};
+  if (!m.options.frames.empty()) {  // only then: the shipped manifests stay as they were
+    nlohmann::ordered_json frames = nlohmann::ordered_json::object();
+    for (const FrameSpec& f : m.options.frames)
+      frames[f.name] = {{"parent", f.parent}, {"xyz", f.xyz}, {"rpy", f.rpy}};
+    manifest["model"]["frames"] = frames;
+  }
   // urdfdom takes names as bytes, valid UTF-8 or not, and JSON text must be UTF-8: a byte that is
   // not part of valid UTF-8 is written as U+FFFD (nlohmann would throw). The exact bytes are in
   // the model text of the kernels (NAME_model_text()).
