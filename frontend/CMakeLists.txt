@@ -3,6 +3,7 @@ add_library(safemotion_frontend
   urdf_loader.cpp
   urdf_validation.cpp
   inertia_check.cpp
+  added_frames.cpp
   chain_builder.cpp
   model.cpp
   mirror_pairs.cpp

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "frontend/added_frames.hpp"
 #include "frontend/errors.hpp"
 #include "frontend/inertia_check.hpp"
 #include "frontend/name_suggestions.hpp"
@@ -86,13 +87,6 @@ std::string exact_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-/// The names nearest to WANTED (a misspelling's likely meaning first), and how many there are.
-std::string nearest_of(const std::string& wanted, const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : nearest_names(wanted, names, 5)) out += (out.empty() ? "" : ", ") + n;
-  return out + " (" + std::to_string(names.size()) + " in all)";
-}
-
 Mat3<double> zero_matrix() {
   Mat3<double> z;
   for (double& v : z.m) v = 0.0;
@@ -154,7 +148,8 @@ class ChainBuilder {
     std::vector<std::string> names;
     for (const auto& [n, l] : model_.links_) names.push_back(n);
     throw UserError(describe(urdf_.path, flag, "a link of robot '" + model_.getName() + "'",
-                             "'" + name + "'", "the nearest links are " + nearest_of(name, names)));
+                             "'" + name + "'",
+                             "the nearest links are " + nearest_names_text(name, names)));
   }
 
   /// Every --accept-inertia / model.accept_inertia entry names a link of the URDF.
@@ -215,10 +210,10 @@ class ChainBuilder {
         std::vector<std::string> names;
         for (const auto& [n, j] : model_.joints_)
           if (is_moving_type(j->type)) names.push_back(n);
-        throw UserError(describe(file, element,
-                                 "a moving joint of robot '" + model_.getName() + "'",
-                                 "no joint named '" + name + "'",
-                                 "the nearest moving joints are " + nearest_of(name, names)));
+        throw UserError(
+            describe(file, element, "a moving joint of robot '" + model_.getName() + "'",
+                     "no joint named '" + name + "'",
+                     "the nearest moving joints are " + nearest_names_text(name, names)));
       }
       if (!is_moving_type(joint->type))
         throw UserError(describe(file, element, "a revolute, continuous or prismatic joint",
@@ -475,7 +470,8 @@ class ChainBuilder {
 }  // namespace
 
 Model build_chain(const LoadedUrdf& urdf, const ChainOptions& options) {
-  return ChainBuilder(urdf, options).build();
+  const LoadedUrdf extended = with_frames(urdf, options);  // URDF itself when there are none
+  return ChainBuilder(extended, options).build();
 }
 
 }  // namespace safemotion

@@ -388,11 +388,11 @@ DocumentConstraints problem_document_constraints(const Problem& problem,
   // The trusted file decides which impossible inertias are acceptable, as it decides the locks.
   if (!same_urdf || a.root != b.root || a.tip != b.tip || a.plane != b.plane ||
       sorted(a.locks) != sorted(b.locks) ||
-      sorted_links(a.accept_inertia) != sorted_links(b.accept_inertia))
+      sorted_links(a.accept_inertia) != sorted_links(b.accept_inertia) || a.frames != b.frames)
     throw UserError(describe(problem.source, "model",
                              "the trajectory's model (" + mk.model.urdf_path + ", root " + b.root +
                                  ", tip " + b.tip + ", plane " + b.plane +
-                                 ", its locks and accepted inertias)",
+                                 ", its locks, frames and accepted inertias)",
                              a.urdf + ", root " + a.root + ", tip " + a.tip + ", plane " + a.plane,
                              "verify a trajectory against the problem it was planned from"));
   check_problem_against_model(problem, *mk.kernels);
