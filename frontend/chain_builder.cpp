@@ -162,7 +162,7 @@ class ChainBuilder {
         throw UserError(describe(command_line ? urdf_.path : options_.locks_file,
                                  command_line ? "--accept-inertia " + link : "model.accept_inertia",
                                  "a link of robot '" + model_.getName() + "'", "'" + link + "'",
-                                 "the nearest links are " + nearest_of(link, names)));
+                                 "the nearest links are " + nearest_names_text(link, names)));
   }
 
   /// Joints from the root link to the tip link, in order, and whether each is crossed backwards.

@@ -60,7 +60,7 @@ sed -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" -e "0,/-0.04]/s/
   "$src/models/hoap3/step5cm_frames.yaml" >"$work/moved_frame.yaml"
 "$safeplan" verify "$work/frames.json" --problem "$work/moved_frame.yaml" >/dev/null 2>"$work/verify.err"
 code=$?
-if [ "$code" -ne 2 ] || ! grep -q "its locks and frames" "$work/verify.err"; then
+if [ "$code" -ne 2 ] || ! grep -q "its locks, frames and accepted inertias" "$work/verify.err"; then
   echo "FAIL: verify --problem with a moved frame: exit $code, expected 2 naming the frames"
   cat "$work/verify.err"; status=1
 fi
