@@ -7,7 +7,9 @@
 #include <map>
 #include <set>
 
+#include "frontend/added_frames.hpp"
 #include "frontend/errors.hpp"
+#include "frontend/inertia_check.hpp"
 #include "frontend/name_suggestions.hpp"
 
 namespace safemotion {
@@ -85,13 +87,6 @@ std::string exact_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-/// The names nearest to WANTED (a misspelling's likely meaning first), and how many there are.
-std::string nearest_of(const std::string& wanted, const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : nearest_names(wanted, names, 5)) out += (out.empty() ? "" : ", ") + n;
-  return out + " (" + std::to_string(names.size()) + " in all)";
-}
-
 Mat3<double> zero_matrix() {
   Mat3<double> z;
   for (double& v : z.m) v = 0.0;
@@ -136,12 +131,15 @@ class ChainBuilder {
   Model build() {
     check_link(options_.root, "--root");
     check_link(options_.tip, "--tip");
+    check_accepted_links();
     find_path();
     read_locks();
     if (options_.sagittal) lock_out_of_plane();
     for (const urdf::Joint* j : path_) check_chain_joint(*j);
     walk();
-    return finish();
+    Model m = finish();
+    check_inertias(defective_, urdf_.path, options_, m);
+    return m;
   }
 
  private:
@@ -150,7 +148,21 @@ class ChainBuilder {
     std::vector<std::string> names;
     for (const auto& [n, l] : model_.links_) names.push_back(n);
     throw UserError(describe(urdf_.path, flag, "a link of robot '" + model_.getName() + "'",
-                             "'" + name + "'", "the nearest links are " + nearest_of(name, names)));
+                             "'" + name + "'",
+                             "the nearest links are " + nearest_names_text(name, names)));
+  }
+
+  /// Every --accept-inertia / model.accept_inertia entry names a link of the URDF.
+  void check_accepted_links() const {
+    std::vector<std::string> names;
+    for (const auto& [n, l] : model_.links_) names.push_back(n);
+    const bool command_line = options_.locks_file.empty();
+    for (const std::string& link : options_.accept_inertia)
+      if (!model_.getLink(link))
+        throw UserError(describe(command_line ? urdf_.path : options_.locks_file,
+                                 command_line ? "--accept-inertia " + link : "model.accept_inertia",
+                                 "a link of robot '" + model_.getName() + "'", "'" + link + "'",
+                                 "the nearest links are " + nearest_names_text(link, names)));
   }
 
   /// Joints from the root link to the tip link, in order, and whether each is crossed backwards.
@@ -176,6 +188,11 @@ class ChainBuilder {
       path_.push_back(*it);
       reversed_[(*it)->name] = false;
     }
+    path_links_.insert(options_.root);
+    for (const urdf::Joint* j : path_) {
+      path_links_.insert(j->parent_link_name);
+      path_links_.insert(j->child_link_name);
+    }
   }
 
   /// The file and element a message about the lock of joint NAME names: the URDF and the flag
@@ -193,10 +210,10 @@ class ChainBuilder {
         std::vector<std::string> names;
         for (const auto& [n, j] : model_.joints_)
           if (is_moving_type(j->type)) names.push_back(n);
-        throw UserError(describe(file, element,
-                                 "a moving joint of robot '" + model_.getName() + "'",
-                                 "no joint named '" + name + "'",
-                                 "the nearest moving joints are " + nearest_of(name, names)));
+        throw UserError(
+            describe(file, element, "a moving joint of robot '" + model_.getName() + "'",
+                     "no joint named '" + name + "'",
+                     "the nearest moving joints are " + nearest_names_text(name, names)));
       }
       if (!is_moving_type(joint->type))
         throw UserError(describe(file, element, "a revolute, continuous or prismatic joint",
@@ -399,7 +416,11 @@ class ChainBuilder {
     local(0, 2) = local(2, 0) = in.ixz;
     local(1, 2) = local(2, 1) = in.iyz;
     const Mat3<double>& r = body_T_inertial.rot;
+    // Lumped as given even when no rigid body has it: check_inertias() decides afterwards whether
+    // that is an error, and warns when it is not.
     sums_[body].add(in.mass, body_T_inertial.pos, r * local * transpose(r));
+    if (std::string defect = inertia_defect(local); !defect.empty())
+      defective_.push_back({link.name, body, path_links_.count(link.name) > 0, std::move(defect)});
   }
 
   Model finish() {
@@ -434,6 +455,7 @@ class ChainBuilder {
   ChainOptions options_;
   std::vector<const urdf::Joint*> path_;
   std::map<std::string, bool> reversed_;  // path joints only
+  std::set<std::string> path_links_;      // the links of the root-tip path ("on the chain")
   std::map<std::string, double> lock_value_;
   std::map<std::string, std::string> lock_reason_;
   std::vector<ChainJoint> joints_;
@@ -442,12 +464,14 @@ class ChainBuilder {
   Transform<double> tip_placement_;
   std::vector<LockedJoint> locked_;
   std::vector<std::string> merged_fixed_;
+  std::vector<DefectiveInertia> defective_;  // massive links whose inertia no rigid body has
 };
 
 }  // namespace
 
 Model build_chain(const LoadedUrdf& urdf, const ChainOptions& options) {
-  return ChainBuilder(urdf, options).build();
+  const LoadedUrdf extended = with_frames(urdf, options);  // URDF itself when there are none
+  return ChainBuilder(extended, options).build();
 }
 
 }  // namespace safemotion

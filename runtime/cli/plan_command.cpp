@@ -5,6 +5,7 @@
 
 #include "frontend/errors.hpp"
 #include "runtime/cli/command.hpp"
+#include "runtime/cli/model_warnings.hpp"
 #include "runtime/cli/problem_flags.hpp"
 #include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/plan.hpp"
@@ -36,6 +37,7 @@ Command add_plan_command(CLI::App& app) {
                                      "Ipopt's options: coin-or.github.io/Ipopt/OPTIONS"));
         const Problem p = f->problem.read();
         Model chain = load_chain_model(p.model, ".", p.source);
+        print_model_warnings(chain, "safeplan");
         planner::problem_mirror_pairing(p, chain);  // refused before kernels are compiled
         const ModelWithKernels mk =
             with_kernels(std::move(chain), p.source, shipped_kernels(), kernel_needs(p));

@@ -8,6 +8,10 @@
 #   - models/ur5/reach.yaml, the UR5 of docs/BRING_YOUR_OWN_ROBOT.md (a URDF written by others,
 #     kernels compiled just in time, a few seconds): certified, verified (with its rest condition),
 #     the tool at (0.15, 0.45, 0.20) at s = 1, as the tutorial shows;
+#   - models/hoap3/step5cm_frames.yaml, the 5 cm step with its soles as problem-file frames
+#     (kernels compiled just in time, about 2 s): certified, verified (also against its problem,
+#     and refused against one whose frame moved), and the very plan of step5cm.yaml: the same
+#     chain under other root and tip names gives the same trajectory and the same evaluation;
 #   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D physical step (ZMP in the sole polygon,
 #     friction pyramid, swing-sole clearance, lift and flat ends): one iteration is exit 1 with
 #     max_iterations and no file; the full solve (about 10 s) is certified, and verify agrees.
@@ -53,6 +57,31 @@ elif ! "$safeplan" eval "$work/ur5.json" --s 1 | tr -d ' \n' |
        { ok = NF == 3 && off($1, 0.15) < 1e-6 && off($2, 0.45) < 1e-6 && off($3, 0.20) < 1e-6 }
        END { exit !ok }'; then
   echo "FAIL: ur5 reach: the tool does not end at (0.15, 0.45, 0.20)"; status=1
+fi
+
+if ! "$safeplan" plan "$src/models/hoap3/step5cm_frames.yaml" -o "$work/frames.json" >"$work/out" 2>&1; then
+  echo "FAIL: step5cm_frames did not plan"; cat "$work/out"; status=1
+elif ! grep -q "certified   yes" "$work/out"; then
+  echo "FAIL: step5cm_frames is not certified"; cat "$work/out"; status=1
+elif ! grep -q '"frames"' "$work/frames.json"; then
+  echo "FAIL: step5cm_frames: the trajectory file does not record the frames"; status=1
+elif ! "$safeplan" verify "$work/frames.json" >/dev/null 2>"$work/verify.err"; then
+  echo "FAIL: safeplan verify rejects step5cm_frames's plan"; cat "$work/verify.err"; status=1
+elif ! "$safeplan" verify "$work/frames.json" --problem "$src/models/hoap3/step5cm_frames.yaml" \
+  >/dev/null 2>"$work/verify.err"; then
+  echo "FAIL: verify --problem rejects step5cm_frames's plan"; cat "$work/verify.err"; status=1
+elif ! "$safeplan" plan "$src/models/hoap3/step5cm.yaml" -o "$work/plain.json" >/dev/null 2>&1; then
+  echo "FAIL: step5cm did not plan"; status=1
+elif ! diff <("$safeplan" eval "$work/frames.json" --s 0.4) <("$safeplan" eval "$work/plain.json" --s 0.4); then
+  echo "FAIL: step5cm_frames: not the plan of step5cm.yaml (same chain, other names)"; status=1
+fi
+sed -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" -e "0,/-0.04]/s//-0.05]/" \
+  "$src/models/hoap3/step5cm_frames.yaml" >"$work/moved_frame.yaml"
+"$safeplan" verify "$work/frames.json" --problem "$work/moved_frame.yaml" >/dev/null 2>"$work/verify.err"
+code=$?
+if [ "$code" -ne 2 ] || ! grep -q "its locks, frames and accepted inertias" "$work/verify.err"; then
+  echo "FAIL: verify --problem with a moved frame: exit $code, expected 2 naming the frames"
+  cat "$work/verify.err"; status=1
 fi
 
 "$safeplan" plan "$src/models/hoap3/step5cm_3d.yaml" --max-iter 1 -o "$work/step3d.json" \

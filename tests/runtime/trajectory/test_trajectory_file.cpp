@@ -65,6 +65,24 @@ class TrajectoryFile : public ::testing::Test {
   fs::path dir_;
 };
 
+// model.frames, written only when there are frames (older files and tools see no new key), reads
+// back as written and rebuilds the same chain options, naming the trajectory file in messages.
+TEST_F(TrajectoryFile, FramesRoundTrip) {
+  TrajectoryDocument doc = sample_document();
+  EXPECT_FALSE(to_json(doc)["model"].contains("frames"));
+  doc.model.frames = {{"swing", "r_foot", {0.01, -0.0, -0.04}, {0.1, -0.2, 0.3}},
+                      {"stance", "l_foot", {0, 0, -0.04}, {0, 0, 0}}};
+  const std::string file = path("frames.json");
+  write_trajectory_file(file, doc);
+  const TrajectoryDocument back = read_trajectory_file(file);
+  EXPECT_EQ(back.model.frames, doc.model.frames);
+  EXPECT_TRUE(std::signbit(back.model.frames[0].xyz[1]));
+  const ChainOptions options = chain_options(back.model);
+  EXPECT_EQ(options.frames, doc.model.frames);
+  EXPECT_EQ(options.frames_file, file);
+  EXPECT_EQ(options.frames_key, "model.frames");
+}
+
 TEST_F(TrajectoryFile, RoundTripIsExact) {
   const TrajectoryDocument doc = sample_document();
   const std::string file = path("traj.json");
@@ -106,6 +124,20 @@ TEST_F(TrajectoryFile, RoundTripIsExact) {
     EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos);
   }
   EXPECT_EQ(files, 2);
+}
+
+TEST_F(TrajectoryFile, AcceptedInertiasAreWrittenOnlyWhenThereAreAny) {
+  TrajectoryDocument doc = sample_document();
+  EXPECT_EQ(to_json(doc)["model"].count("accept_inertia"), 0u);  // older files stay as they were
+  doc.model.accept_inertia = {"gripper", "l_hand"};
+  const std::string file = path("traj.json");
+  write_trajectory_file(file, doc);
+  TrajectoryDocument back = read_trajectory_file(file);
+  EXPECT_EQ(back.model.accept_inertia, doc.model.accept_inertia);
+  EXPECT_EQ(chain_options(back.model).accept_inertia, doc.model.accept_inertia);
+  // The document as read holds the key too; cleared in the reference, it is not written back.
+  back.model.accept_inertia.clear();
+  EXPECT_EQ(to_json(back)["model"].count("accept_inertia"), 0u);
 }
 
 TEST_F(TrajectoryFile, WriteFailureIsAUserErrorAndLeavesNothing) {
@@ -187,11 +219,44 @@ TEST_F(TrajectoryFile, MalformedFilesNameTheKey) {
       {"lock_not_number", [](Json& d) { d["model"]["locks"]["l_hip_yaw"] = "a"; },
        "model.locks.l_hip_yaw", "expected a number"},
       {"joints_empty", [](Json& d) { d["model"]["joints"] = Json::array(); }, "model.joints", ""},
+      {"frames_not_object", [](Json& d) { d["model"]["frames"] = Json::array(); }, "model.frames",
+       "expected an object"},
+      {"frame_not_object", [](Json& d) { d["model"]["frames"]["sole"] = "l_foot"; },
+       "model.frames.sole", "expected an object"},
+      {"frame_parent_missing",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"xyz", {0, 0, -0.04}}};
+       },
+       "model.frames.sole.parent", "the key is missing"},
+      {"frame_unknown_key",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"parent", "l_foot"}, {"rpi", {0, 0, 0}}};
+       },
+       "model.frames.sole.rpi", "did you mean rpy?"},
+      {"frame_xyz_length",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"parent", "l_foot"}, {"xyz", {0, -0.04}}};
+       },
+       "model.frames.sole.xyz", "an array of 3 numbers"},
+      {"frame_rpy_not_number",
+       [](Json& d) {
+         d["model"]["frames"]["sole"] = {{"parent", "l_foot"}, {"rpy", {0, "pi", 0}}};
+       },
+       "model.frames.sole.rpy[1]", "a number"},
       {"joints_duplicate",
        [](Json& d) {
          d["model"]["joints"] = {"a", "a"};
        },
        "model.joints[1]", ""},
+      {"accept_inertia_string", [](Json& d) { d["model"]["accept_inertia"] = "gripper"; },
+       "model.accept_inertia", "expected an array"},
+      {"accept_inertia_empty_name", [](Json& d) { d["model"]["accept_inertia"] = {""}; },
+       "model.accept_inertia[0]", "non-empty"},
+      {"accept_inertia_duplicate",
+       [](Json& d) {
+         d["model"]["accept_inertia"] = {"gripper", "gripper"};
+       },
+       "model.accept_inertia[1]", "again"},
       {"duration_zero", [](Json& d) { d["duration"] = 0.0; }, "duration", "> 0"},
       {"duration_negative", [](Json& d) { d["duration"] = -0.5; }, "duration", "> 0"},
       {"duration_string", [](Json& d) { d["duration"] = "fast"; }, "duration", "a number"},
