@@ -10,6 +10,7 @@
 #include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/plan.hpp"
 #include "runtime/planner/summary.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion {
 
@@ -35,6 +36,7 @@ Command add_plan_command(CLI::App& app) {
             throw UserError(describe("command line", "--ipopt " + option,
                                      "NAME=VALUE, an Ipopt option and a value it accepts", option,
                                      "Ipopt's options: coin-or.github.io/Ipopt/OPTIONS"));
+        check_output_location(f->output);  // before the solve, not after it
         const Problem p = f->problem.read();
         Model chain = load_chain_model(p.model, ".", p.source);
         print_model_warnings(chain, "safeplan");

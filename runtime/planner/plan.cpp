@@ -93,11 +93,15 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
   return j;
 }
 
-/// The five constraints the dense check finds most violated (g - limit > 0), compared relative to
-/// max(1, |limit|) as the summary compares margins.
+/// The five constraints most violated at a failed solve's last point X: the dense check's rows
+/// (g - limit > 0) and the boundary equalities the solver did not meet (|value - target|, an
+/// unreachable end pose among them), compared relative to max(1, |limit|) as the summary
+/// compares margins (an equality's limit is 0).
 std::vector<PlanResult::Violation> worst_violations(const DenseCheck& d,
                                                     const std::vector<Constraint>& constraints,
-                                                    double duration) {
+                                                    PlannerNlp& nlp, const BoundaryChoice& boundary,
+                                                    const std::vector<double>& x, double duration,
+                                                    double equality_tolerance) {
   std::vector<std::pair<double, PlanResult::Violation>> all;
   for (size_t c = 0; c < constraints.size(); ++c) {
     const double excess = d.items[c].worst - constraints[c].limit;
@@ -106,6 +110,14 @@ std::vector<PlanResult::Violation> worst_violations(const DenseCheck& d,
     all.push_back({std::isnan(excess) ? INFINITY : excess / scale,
                    {constraints[c].name, excess, d.items[c].at, d.items[c].at * duration}});
   }
+  std::vector<double> g(static_cast<size_t>(nlp.num_constraints()));
+  if (nlp.constraints(x.data(), g.data()))
+    for (size_t e = 0; e < boundary.equalities.size(); ++e) {
+      const double off = std::fabs(g[e]);
+      const PoseEquality& eq = boundary.equalities[e];
+      if (off > equality_tolerance)
+        all.push_back({off, {eq.name + " (boundary equality)", off, eq.s, eq.s * duration}});
+    }
   std::stable_sort(all.begin(), all.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<PlanResult::Violation> out;
@@ -186,7 +198,8 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
       try {
         const Trajectory last = nlp.trajectory(r.solve.x.data());
         r.dense = dense_check(kernels, last, r.constraints, options.dense_samples);
-        r.failed_violations = worst_violations(*r.dense, r.constraints, last.duration());
+        r.failed_violations = worst_violations(*r.dense, r.constraints, nlp, r.boundary, r.solve.x,
+                                               last.duration(), settings.constr_viol_tol);
         TrajectoryDocument doc{ref, last, Json::object()};
         doc.extra["failed"] = failed_json(r);
         doc.extra["problem"] = problem_json(problem, model);

@@ -102,7 +102,7 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
         << "\n";
   if (!r.document) {
     if (!r.failed_violations.empty())
-      out << "  violated    at the solver's last point (dense check):\n";
+      out << "  violated    at the solver's last point (dense check, boundary equalities):\n";
     for (const PlanResult::Violation& v : r.failed_violations)
       out << "              " << v.constraint << " by " << format("%.4g", v.excess)
           << " at s = " << format("%.4f", v.s) << " (t = " << format("%.4g", v.t) << " s)\n";

@@ -29,13 +29,41 @@ bool write_all(int fd, const void* data, std::size_t size) {
   return true;
 }
 
+namespace {
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+void check_output_location(const std::string& path) {
+  const std::string dir = directory_of(path);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0)
+    throw UserError(describe(path, "(file)", "a file in an existing directory",
+                             "no directory '" + dir + "'", "create it first: mkdir -p " + dir));
+  if (!S_ISDIR(st.st_mode))
+    throw UserError(
+        describe(path, "(file)", "a file in a directory", "'" + dir + "' is not a directory"));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UserError(
+        describe(path, "(file)", "a writable location",
+                 "the directory '" + dir + "' is not writable: " + std::strerror(errno)));
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   std::string tmp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(tmp.data());
-  if (fd < 0)
+  if (fd < 0) {
+    const int error = errno;
+    check_output_location(path);  // a missing or read-only directory, said as such
     throw UserError(
         describe(path, "(file)", "a writable location",
-                 std::string("cannot create a temporary file: ") + std::strerror(errno)));
+                 std::string("cannot create a temporary file: ") + std::strerror(error)));
+  }
   int error = ::fchmod(fd, 0644) == 0 ? 0 : errno;  // mkstemp creates 0600
   if (error == 0 && !write_all(fd, text.data(), text.size())) error = errno;
   if (error == 0 && ::fsync(fd) != 0) error = errno;

@@ -112,6 +112,17 @@ expect legs_beyond_tolerance 2 "mirror_tolerance" "legs that differ by 0.009" --
   plan "$work/legs_5.yaml" -o "$work/i.json"
 [ -e "$work/i.json" ] && fail "legs_beyond_tolerance: an output file was written"
 
+# An end pose out of reach: the unmet boundary equality leads the most violated rows.
+sed -e "s|urdf: arm3d.urdf|urdf: $src/models/test/arm3d.urdf|" \
+  -e "s|end: {x: 0.2074,|end: {x: 2.0,|" "$src/models/test/arm3d_reach.yaml" >"$work/far.yaml"
+expect out_of_reach 1 "violated" "end.x (boundary equality) by" -- \
+  plan "$work/far.yaml" --max-iter 100 -o "$work/far.json"
+
+# An output directory that does not exist is refused before the solve, naming it.
+expect no_output_directory 2 "no directory '$work/missing'" "mkdir -p $work/missing" -- \
+  plan "$src/models/hoap3/step5cm.yaml" -o "$work/missing/q.json"
+grep -q "safe plan" "$work/err" && fail "no_output_directory: the problem was solved first"
+
 # --ipopt: an option Ipopt does not have, or a value it refuses, is a user error before any solve.
 expect ipopt_unknown 2 "--ipopt no_such_option=1" "an Ipopt option" -- \
   plan "$src/models/hoap3/step5cm.yaml" --ipopt no_such_option=1 -o "$work/o.json"
