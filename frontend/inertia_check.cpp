@@ -104,10 +104,6 @@ std::string inertia_defect(const Mat3<double>& inertia) {
 
 void check_inertias(const std::vector<DefectiveInertia>& defective, const std::string& urdf_path,
                     const ChainOptions& options, Model& model) {
-  std::set<int> accepted_bodies;  // bodies whose inertia the user accepts, whatever it is
-  for (const DefectiveInertia& d : defective)
-    if (accepted(options, d.link)) accepted_bodies.insert(d.body);
-
   std::set<std::string> defective_links;
   for (const DefectiveInertia& d : defective) {
     defective_links.insert(d.link);
@@ -131,7 +127,9 @@ void check_inertias(const std::vector<DefectiveInertia>& defective, const std::s
                                fix + "the link is on the chain from '" + options.root + "' to '" +
                                    options.tip + "' (off it, it would be lumped with a warning); " +
                                    how_to_accept(options, d.link) + " uses it as given"));
-    } else if (!body_defect.empty() && !accepted_bodies.count(d.body)) {
+    } else if (!body_defect.empty()) {
+      // Accepting another link of the same body does not accept this one: each impossible
+      // inertia that makes a chain body impossible is accepted by name, or refused.
       throw UserError(describe(
           urdf_path, element(d.link), kRigidBody,
           d.defect + "; lumped off the chain into the body of link '" + body_link +

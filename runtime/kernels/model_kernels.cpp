@@ -45,6 +45,19 @@ Model load_chain_model(const ModelReference& ref, const std::string& base_dir,
   namespace fs = std::filesystem;
   const fs::path urdf =
       fs::path(ref.urdf).is_absolute() ? fs::path(ref.urdf) : fs::path(base_dir) / ref.urdf;
+  // Frame names and accepted links go into the trajectory file as well (a problem file's YAML
+  // takes any bytes): refused here, before any solve, rather than when the file is written.
+  for (const FrameSpec& f : ref.frames)
+    for (const std::string* name : {&f.name, &f.parent})
+      if (!json_exact(*name))
+        throw UserError(describe(source, "frames", "frame and parent names in valid UTF-8",
+                                 "\"" + codegen::hex_escaped(*name, "\"\\") + "\"",
+                                 "safeplan writes them into JSON files"));
+  for (const std::string& link : ref.accept_inertia)
+    if (!json_exact(link))
+      throw UserError(describe(source, "model.accept_inertia", "link names in valid UTF-8",
+                               "\"" + codegen::hex_escaped(link, "\"\\") + "\"",
+                               "safeplan writes them into JSON files"));
   Model model = build_chain(load_urdf(urdf.lexically_normal().string()), chain_options(ref));
   // Joint names go into every trajectory and report file, which must read back as the same
   // names; urdfdom accepts any bytes in a name.

@@ -361,6 +361,19 @@ DocumentConstraints document_constraints(const TrajectoryDocument& doc, const Mo
         number(100.0 * kDefaultNormalMin.value) + "% of the weight)");
     out.options.min_normal_force = floor;
   }
+  // The chain itself from the file: frames place the root (and so the direction of gravity) and
+  // the tip (and so the swing sole), accepted inertias let an impossible body be used. Neither
+  // changes a limit, but both change what the limits are checked on.
+  if (!doc.model.frames.empty())
+    out.loosened.push_back(
+        "model.frames: the trajectory file adds frames to the URDF (a root or tip frame placed by "
+        "the file decides the direction of gravity and where the soles are)");
+  if (!doc.model.accept_inertia.empty()) {
+    std::string links;
+    for (const std::string& l : doc.model.accept_inertia) links += (links.empty() ? "" : ", ") + l;
+    out.loosened.push_back(
+        "model.accept_inertia: the trajectory file accepts the impossible inertias of " + links);
+  }
   out.stated = build_constraints(stated, kernels, stated_options);
   out.checked = build_constraints(checked, kernels, out.options);
   check_constraint_set(out.checked, checked, kernels, out.options, doc.trajectory.basis().degree(),
@@ -385,10 +398,17 @@ DocumentConstraints problem_document_constraints(const Problem& problem,
     std::sort(links.begin(), links.end());
     return links;
   };
+  // The order a problem file lists its frames in does not change the chain.
+  auto sorted_frames = [](std::vector<FrameSpec> frames) {
+    std::sort(frames.begin(), frames.end(),
+              [](const FrameSpec& x, const FrameSpec& y) { return x.name < y.name; });
+    return frames;
+  };
   // The trusted file decides which impossible inertias are acceptable, as it decides the locks.
   if (!same_urdf || a.root != b.root || a.tip != b.tip || a.plane != b.plane ||
       sorted(a.locks) != sorted(b.locks) ||
-      sorted_links(a.accept_inertia) != sorted_links(b.accept_inertia) || a.frames != b.frames)
+      sorted_links(a.accept_inertia) != sorted_links(b.accept_inertia) ||
+      sorted_frames(a.frames) != sorted_frames(b.frames))
     throw UserError(describe(problem.source, "model",
                              "the trajectory's model (" + mk.model.urdf_path + ", root " + b.root +
                                  ", tip " + b.tip + ", plane " + b.plane +

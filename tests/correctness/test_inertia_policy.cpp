@@ -183,6 +183,22 @@ TEST(OffChain, ABodyThatLumpingMakesImpossibleIsRefused) {
   EXPECT_TRUE(contains(m.warnings[0], "no rigid body either")) << m.warnings[0];
 }
 
+TEST(OffChain, AcceptingOneLinkOfABodyDoesNotAcceptAnother) {
+  // A second impossible link, blob2, lumped into the same body as blob: accepting blob alone
+  // leaves blob2 refused, by name; accepting both uses the body as it is.
+  std::string xml = two_link_arm(kSmallArm, kFarOffBlob);
+  xml.replace(xml.find("</robot>"), 8,
+              std::string(R"(
+  <joint name="fix2" type="fixed"><parent link="arm"/><child link="blob2"/></joint>
+  <link name="blob2"><inertial><mass value="1"/><inertia )") +
+                  kFarOffBlob + "/></inertial></link>\n</robot>");
+  const std::string e = user_error([&] { arm_chain(xml, {"blob"}); });
+  for (const char* part : {"link 'blob2'", "impossible too", "--accept-inertia blob2"})
+    EXPECT_TRUE(contains(e, part)) << "missing '" << part << "' in: " << e;
+  const Model m = arm_chain(xml, {"blob", "blob2"});
+  EXPECT_EQ(m.warnings.size(), 2u);
+}
+
 TEST(OffChain, NonFiniteAndNegativeMassesStayErrors) {
   EXPECT_TRUE(contains(user_error([&] { arm_chain(two_link_arm(kSmallArm, kSmallArm, "-1")); }),
                        "link 'blob'"));

@@ -5,7 +5,8 @@
 #     principal moments;
 #   - safeplan plan tests/data/gripper_arm_reach.yaml (the gripper on the chain): exit 2 without
 #     an acceptance; with --accept-inertia gripper certified, the acceptance written into the
-#     trajectory's model block, and verify rebuilds the same model and says what it accepted;
+#     trajectory's model block, and verify rebuilds the same model and says what it accepted,
+#     but without --problem the file's own acceptance is a loosening (exit 1);
 #   - the same with model.accept_inertia in the problem file;
 #   - the acceptance taken out of the trajectory file, or a trusted problem file without it:
 #     verify refuses (exit 2), never checking against another model silently.
@@ -58,10 +59,14 @@ else
   has "$work/out" "certified   yes"
   has "$work/err" "safeplan: warning:" "link 'gripper' <inertial>" "used as given"
   accepted_in "$work/flag.json"
-  "$safeplan" verify "$work/flag.json" >"$work/verify.json" 2>"$work/verify.err" ||
-    fail "verify rejects the plan made with --accept-inertia gripper"
+  # Without a problem the user trusts, the file's own acceptance is a loosening: exit 1.
+  "$safeplan" verify "$work/flag.json" >"$work/verify.json" 2>"$work/verify.err"
+  code=$?
+  [ "$code" -eq 1 ] || fail "verify of a file that accepts an inertia itself: exit $code, expected 1"
   has "$work/verify.err" "verify: warning:" "link 'gripper' <inertial>" \
-    "used as given (model.accept_inertia of $work/flag.json)"
+    "used as given (model.accept_inertia of $work/flag.json)" \
+    "model.accept_inertia: the trajectory file accepts the impossible inertias of gripper" \
+    "pass --problem FILE"
 
   "$safeplan" verify "$work/flag.json" --problem "$problem" >/dev/null 2>"$work/err"
   code=$?

@@ -9,8 +9,9 @@
 #     kernels compiled just in time, a few seconds): certified, verified (with its rest condition),
 #     the tool at (0.15, 0.45, 0.20) at s = 1, as the tutorial shows;
 #   - models/hoap3/step5cm_frames.yaml, the 5 cm step with its soles as problem-file frames
-#     (kernels compiled just in time, about 2 s): certified, verified (also against its problem,
-#     and refused against one whose frame moved), and the very plan of step5cm.yaml: the same
+#     (kernels compiled just in time, about 2 s): certified; verify without --problem counts the
+#     file's own frames as loosened (exit 1); verified against its problem, refused against one
+#     whose frame moved, and the very plan of step5cm.yaml: the same
 #     chain under other root and tip names gives the same trajectory and the same evaluation;
 #   - models/hoap3/step5cm_3d.yaml, the 12-joint 3-D physical step (ZMP in the sole polygon,
 #     friction pyramid, swing-sole clearance, lift and flat ends): one iteration is exit 1 with
@@ -65,8 +66,9 @@ elif ! grep -q "certified   yes" "$work/out"; then
   echo "FAIL: step5cm_frames is not certified"; cat "$work/out"; status=1
 elif ! grep -q '"frames"' "$work/frames.json"; then
   echo "FAIL: step5cm_frames: the trajectory file does not record the frames"; status=1
-elif ! "$safeplan" verify "$work/frames.json" >/dev/null 2>"$work/verify.err"; then
-  echo "FAIL: safeplan verify rejects step5cm_frames's plan"; cat "$work/verify.err"; status=1
+elif "$safeplan" verify "$work/frames.json" >/dev/null 2>"$work/verify.err" ||
+  ! grep -q "model.frames: the trajectory file adds frames" "$work/verify.err"; then
+  echo "FAIL: verify without --problem trusts the file's frames"; cat "$work/verify.err"; status=1
 elif ! "$safeplan" verify "$work/frames.json" --problem "$src/models/hoap3/step5cm_frames.yaml" \
   >/dev/null 2>"$work/verify.err"; then
   echo "FAIL: verify --problem rejects step5cm_frames's plan"; cat "$work/verify.err"; status=1
@@ -75,6 +77,14 @@ elif ! "$safeplan" plan "$src/models/hoap3/step5cm.yaml" -o "$work/plain.json" >
 elif ! diff <("$safeplan" eval "$work/frames.json" --s 0.4) <("$safeplan" eval "$work/plain.json" --s 0.4); then
   echo "FAIL: step5cm_frames: not the plan of step5cm.yaml (same chain, other names)"; status=1
 fi
+# The same frames listed in the other order are the same chain.
+sed -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" -e '/^frames:/,/^$/d' \
+  "$src/models/hoap3/step5cm_frames.yaml" >"$work/reordered.yaml"
+printf 'frames:\n  swing_sole: {parent: r_foot, xyz: [0.0, 0.0, -0.04]}\n  stance_sole: {parent: l_foot, xyz: [0.0, 0.0, -0.04], rpy: [0.0, 0.0, 0.0]}\n' \
+  >>"$work/reordered.yaml"
+"$safeplan" verify "$work/frames.json" --problem "$work/reordered.yaml" >/dev/null \
+  2>"$work/verify.err" ||
+  { echo "FAIL: verify --problem with the frames reordered"; cat "$work/verify.err"; status=1; }
 sed -e "s|urdf: hoap3.urdf|urdf: $src/models/hoap3/hoap3.urdf|" -e "0,/-0.04]/s//-0.05]/" \
   "$src/models/hoap3/step5cm_frames.yaml" >"$work/moved_frame.yaml"
 "$safeplan" verify "$work/frames.json" --problem "$work/moved_frame.yaml" >/dev/null 2>"$work/verify.err"

@@ -146,8 +146,11 @@ TEST_F(TrajectoryFile, WriteFailureIsAUserErrorAndLeavesNothing) {
     write_trajectory_file(file, sample_document());
     FAIL() << "expected a UserError";
   } catch (const UserError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(file + ": (file): expected a writable location", 0), 0u)
-        << e.what();
+    // The message names the file and says which directory is missing.
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(file + ": (file): expected a file in an existing directory", 0), 0u)
+        << what;
+    EXPECT_NE(what.find("no directory '" + path("missing-dir") + "'"), std::string::npos) << what;
   }
   EXPECT_TRUE(fs::is_empty(dir_));
   // Overwriting an existing file replaces it whole.
