@@ -30,11 +30,12 @@ void ChainArgs::add_to(CLI::App& command) {
   command.add_option("--plane", plane, "keep only the chain joints whose axis is the root y axis")
       ->check(CLI::IsMember({"sagittal"}));
   command.add_option("--lock", locks, "lock a joint at a value: JOINT=RAD (or metres); repeatable");
-  command.add_option("--frame", frames,
-                     "add a frame (a massless link on a fixed joint) usable as --root or --tip: "
-                     "NAME=PARENT:X,Y,Z[:ROLL,PITCH,YAW], metres and radians in PARENT's frame "
-                     "(a link or an earlier --frame), as a problem file's frames: block; "
-                     "repeatable");
+  command.add_option(
+      "--frame", frames,
+      "add a frame (a massless link on a fixed joint) usable as --root or --tip: "
+      "NAME=PARENT:X,Y,Z[:ROLL,PITCH,YAW], metres and radians in PARENT's frame "
+      "(a link or another --frame, in any order), as a problem file's frames: block; "
+      "repeatable");
   command.add_flag("--allow-out-of-range-locks", allow_out_of_range_locks,
                    "hold joints outside their URDF <limit> range (a posture the robot cannot "
                    "take); refused otherwise");
