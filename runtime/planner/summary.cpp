@@ -92,8 +92,13 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
   std::ostringstream out;
   out << "  problem     " << problem.source << " (" << method_line(problem) << ")\n";
   if (!r.kernels.linked) out << "  kernels     " << kernels_line(r.kernels) << "\n";
-  out << "  solver      " << r.solve.status << ", " << r.solve.iterations << " iterations, "
-      << format("%.3f", r.solve.seconds) << " s\n";
+  // A restart (solver.restarts) adds its iterations: say so, or "2000 iterations" of a
+  // 1000-iteration limit reads as a bug.
+  out << "  solver      " << r.solve.status << ", " << r.solve.iterations << " iterations"
+      << (r.solve.restarts > 0
+              ? " in " + std::to_string(r.solve.restarts + 1) + " starts (solver.restarts)"
+              : std::string())
+      << ", " << format("%.3f", r.solve.seconds) << " s\n";
   if (r.classical_start)
     out << "  start       classical grid of " << problem.discretisation.grid << ": "
         << r.classical_start->status << ", " << r.classical_start->iterations << " iterations, "

@@ -131,7 +131,7 @@ expect ipopt_bad_value 2 "--ipopt max_iter=-3" -- \
 grep -q "max_iter" "$work/out" && fail "ipopt_bad_value: Ipopt's own complaint on stdout"
 [ -e "$work/o.json" ] && fail "ipopt_unknown: an output file was written"
 # An accepted one reaches the solver and is recorded with the others in the trajectory file.
-expect ipopt_applied 1 "max_iterations" -- \
+expect ipopt_applied 1 "max_iterations" "iterations in 2 starts (solver.restarts)" -- \
   plan "$src/models/hoap3/step5cm.yaml" --ipopt max_iter=2 -o "$work/p.json"
 grep -q '"max_iter": 2' "$work/p.failed.json" ||
   fail "ipopt_applied: max_iter=2 not among the solver options of p.failed.json"
