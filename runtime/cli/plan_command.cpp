@@ -9,6 +9,7 @@
 #include "runtime/cli/problem_flags.hpp"
 #include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/plan.hpp"
+#include "runtime/planner/setup.hpp"
 #include "runtime/planner/summary.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
@@ -40,7 +41,12 @@ Command add_plan_command(CLI::App& app) {
         const Problem p = f->problem.read();
         Model chain = load_chain_model(p.model, ".", p.source);
         print_model_warnings(chain, "safeplan");
-        planner::problem_mirror_pairing(p, chain);  // refused before kernels are compiled
+        // Refused before kernels are compiled: a pairing that is not one, a limit not given.
+        planner::problem_mirror_pairing(p, chain);
+        {
+          const Model limited = planner::apply_limit_overrides(chain, p.limits, p.source);
+          planner::check_stated_limits(limited, planner::problem_constraint_options(p, limited));
+        }
         const ModelWithKernels mk =
             with_kernels(std::move(chain), p.source, shipped_kernels(), kernel_needs(p));
         planner::PlanOptions options;

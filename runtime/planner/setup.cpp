@@ -145,9 +145,7 @@ ConstraintOptions problem_constraint_options(const Problem& problem, const Model
   return o;
 }
 
-void check_constraint_set(const std::vector<Constraint>& constraints, const Model& model,
-                          const KernelSet& kernels, const ConstraintOptions& options, int degree,
-                          const std::string& source, const std::string& degree_key) {
+void check_stated_limits(const Model& model, const ConstraintOptions& options) {
   for (const ChainJoint& j : model.joints) {
     const auto require = [&](bool wanted, double limit, const char* field, const char* unit) {
       if (!wanted || limit > 0.0) return;
@@ -163,6 +161,12 @@ void check_constraint_set(const std::vector<Constraint>& constraints, const Mode
     require(options.torques, j.limits.effort, "effort",
             j.type == JointType::Prismatic ? "N" : "N m");
   }
+}
+
+void check_constraint_set(const std::vector<Constraint>& constraints, const Model& model,
+                          const KernelSet& kernels, const ConstraintOptions& options, int degree,
+                          const std::string& source, const std::string& degree_key) {
+  check_stated_limits(model, options);
   const Constraint* dynamic = nullptr;
   for (const Constraint& c : constraints)
     if (!dynamic && depends_on_acceleration(c.g, model.nq(), kernels.layout)) dynamic = &c;

@@ -36,10 +36,15 @@ double normal_force_minimum(const std::optional<ForceBound>& bound, const Model&
 /// clearance) for MODEL.
 ConstraintOptions problem_constraint_options(const Problem& problem, const Model& model);
 
+/// Every chain joint of MODEL has a velocity and an effort limit > 0 when OPTIONS asks for those
+/// rows (a URDF's velocity="0" or effort="0" means "not given": the problem file must give it);
+/// a UserError naming the URDF and the joint's <limit> otherwise. Needs no kernels, so a command
+/// can refuse before compiling them.
+void check_stated_limits(const Model& model, const ConstraintOptions& options);
+
 /// What every constraint set must satisfy before it is planned, certified, evaluated or bounded
 /// (each a UserError naming SOURCE, or the URDF, and the key):
-///  - every chain joint has a velocity and an effort limit > 0 when those rows are asked for (a
-///    URDF's velocity="0" or effort="0" means "not given": the problem file must give it);
+///  - check_stated_limits;
 ///  - a model with torque or balance rows has a total mass > 0;
 ///  - DEGREE >= 2 when any row depends on q'' (torque, ZMP, contact): q' of a degree-1 spline jumps
 ///    at its knots and q'' is impulsive there, which no bound of q'' on the pieces sees.

@@ -118,6 +118,15 @@ sed -e "s|urdf: arm3d.urdf|urdf: $src/models/test/arm3d.urdf|" \
 expect out_of_reach 1 "violated" "end.x (boundary equality) by" -- \
   plan "$work/far.yaml" --max-iter 100 -o "$work/far.json"
 
+# A URDF that gives no velocity limit (velocity="0") for a joint is refused before any kernel
+# is compiled for the robot (the UR5 has none linked in), naming the joint's <limit>.
+sed -e '0,/velocity="3.15"/s//velocity="0"/' "$src/models/ur5/ur5_robot.urdf" >"$work/ur5_novel.urdf"
+sed -e "s|urdf: ur5_robot.urdf|urdf: $work/ur5_novel.urdf|" "$src/models/ur5/reach.yaml" \
+  >"$work/ur5_novel.yaml"
+SAFEMOTION_CACHE=$work/empty_cache expect no_velocity_limit 2 "<limit velocity>" "limits: {shoulder_pan_joint: {velocity: VALUE}}" -- \
+  plan "$work/ur5_novel.yaml" -o "$work/n.json"
+grep -q "compiling the kernels" "$work/err" && fail "no_velocity_limit: kernels compiled first"
+
 # An output directory that does not exist is refused before the solve, naming it.
 expect no_output_directory 2 "no directory '$work/missing'" "mkdir -p $work/missing" -- \
   plan "$src/models/hoap3/step5cm.yaml" -o "$work/missing/q.json"
