@@ -93,7 +93,17 @@ std::string chain_summary(const Model& m) {
   std::vector<std::string> names;
   for (const ChainJoint& j : m.joints) names.push_back(j.name);
   const MirrorPairing pairs = pair_mirror_joints(names);
-  out += "\nmirror pairs for cyclic steps (by name; a problem file's mirror: map overrides):\n";
+  bool sided = false;  // any joint paired with another, or named as sided without a partner
+  for (size_t i = 0; i < names.size(); ++i)
+    sided = sided || pairs.partner[i] != static_cast<int>(i) || pairs.how[i] == "unpaired";
+  if (!sided) {
+    // An arm, say: a list of joints that mirror themselves would only be noise.
+    out +=
+        "\nmirror pairs for cyclic steps: none (no left/right joint names; a problem file's "
+        "mirror: map can give pairs)\n";
+  } else {
+    out += "\nmirror pairs for cyclic steps (by name; a problem file's mirror: map overrides):\n";
+  }
   std::string itself;
   for (size_t i = 0; i < names.size(); ++i) {
     const size_t k = static_cast<size_t>(pairs.partner[i]);
@@ -103,7 +113,7 @@ std::string chain_summary(const Model& m) {
     else if (k > i)
       out += "  " + shown(names[i]) + " <-> " + shown(names[k]) + "\n";
   }
-  if (!itself.empty()) out += "  itself: " + itself + "\n";
+  if (sided && !itself.empty()) out += "  itself: " + itself + "\n";
   out += "\nbodies (links lumped, fixed joints merged: " + std::to_string(m.merged_fixed.size()) +
          "):\n";
   for (size_t b = 0; b < m.bodies.size(); ++b) {
