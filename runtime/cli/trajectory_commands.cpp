@@ -131,7 +131,7 @@ Command add_verify_command(CLI::App& app) {
             const std::string dir = std::filesystem::path(f->file).parent_path().string();
             Model model = load_chain_model(doc.model, dir.empty() ? "." : dir, f->file);
             // Which robot the verdict is about: the file names it unless --urdf does.
-            std::cerr << "verify: against " << model.urdf_path << " (model sha256 "
+            std::cerr << "verify: against " << model.urdf_path << " (chain model hash "
                       << codegen::model_hash(model)
                       << (f->urdf.empty() ? ", named by the file" : "") << ")\n";
             print_model_warnings(model, "verify");
