@@ -15,6 +15,7 @@
 #include "frontend/inertia_check.hpp"
 #include "frontend/newton_euler.hpp"
 #include "frontend/urdf_loader.hpp"
+#include "tests/user_error.hpp"
 
 namespace safemotion {
 namespace {
@@ -30,14 +31,7 @@ Model chain(const std::string& urdf, const std::string& tip, std::vector<std::st
   return build_chain(load_urdf(urdf), options);
 }
 
-std::string user_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "(no UserError)";
-}
+using safemotion::test_support::user_error;
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

@@ -19,6 +19,7 @@
 #include "frontend/added_frames.hpp"
 #include "frontend/chain_builder.hpp"
 #include "frontend/errors.hpp"
+#include "tests/user_error.hpp"
 
 namespace safemotion {
 namespace {
@@ -59,15 +60,7 @@ ChainOptions options(const std::string& root, const std::string& tip,
   return o;
 }
 
-// The message of the UserError `f` throws ("" when it throws none).
-std::string user_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using safemotion::test_support::user_error;
 
 struct FrameCase {
   const char* name;

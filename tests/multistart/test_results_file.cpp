@@ -9,6 +9,7 @@
 #include "frontend/errors.hpp"
 #include "runtime/multistart/results_file.hpp"
 #include "temp_dir.hpp"
+#include "tests/user_error.hpp"
 
 namespace safemotion::multistart {
 namespace {
@@ -60,14 +61,7 @@ std::string header(const Json& settings) {
   return std::string("# ") + kResultsFormat + " " + settings.dump() + "\n" + csv_header() + "\n";
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "(no UserError)";
-}
+using safemotion::test_support::user_error;
 
 TEST(ResultsFile, RowsRoundTripExactly) {
   RunRecord r = sample_record(7);
@@ -89,15 +83,15 @@ TEST(ResultsFile, RowsRoundTripExactly) {
 
 TEST(ResultsFile, MalformedRowsNameTheLineAndColumn) {
   const std::string good = csv_row(sample_record(1));
-  EXPECT_NE(error_of([&] { parse_csv_row("1,safe,time", "r.csv", 9); }).find("r.csv: line 9"),
+  EXPECT_NE(user_error([&] { parse_csv_row("1,safe,time", "r.csv", 9); }).find("r.csv: line 9"),
             std::string::npos);
   std::string bad = good;
   bad.replace(0, 1, "x");
-  EXPECT_NE(error_of([&] { parse_csv_row(bad, "r.csv", 4); }).find("column seed"),
+  EXPECT_NE(user_error([&] { parse_csv_row(bad, "r.csv", 4); }).find("column seed"),
             std::string::npos);
   bad = good;
   bad.replace(bad.find("classical"), 9, "clever");
-  EXPECT_NE(error_of([&] { parse_csv_row(bad, "r.csv", 4); }).find("column method"),
+  EXPECT_NE(user_error([&] { parse_csv_row(bad, "r.csv", 4); }).find("column method"),
             std::string::npos);
 }
 
@@ -142,18 +136,18 @@ TEST(ResultsFile, RejectsFilesThatAreNotResults) {
   const TempDir dir;
   const std::string path = dir.path + "/r.csv";
   write_text(path, "{\"format\": \"safemotion-trajectory/1\"}\n");
-  EXPECT_NE(error_of([&] { read_results(path); }).find("line 1"), std::string::npos);
+  EXPECT_NE(user_error([&] { read_results(path); }).find("line 1"), std::string::npos);
   write_text(path, "");
-  EXPECT_NE(error_of([&] { ResultsWriter w(path, Json::object()); }).find("line 1"),
+  EXPECT_NE(user_error([&] { ResultsWriter w(path, Json::object()); }).find("line 1"),
             std::string::npos);
   EXPECT_EQ(file_text(path), "");  // never overwritten
   const Json settings = {{"method", "safe"}};
   write_text(
       path, header(settings) + csv_row(sample_record(1)) + "\n" + csv_row(sample_record(1)) + "\n");
-  EXPECT_NE(error_of([&] { read_results(path); }).find("line 4: expected each seed once"),
+  EXPECT_NE(user_error([&] { read_results(path); }).find("line 4: expected each seed once"),
             std::string::npos);
   write_text(path, header(settings) + "1,2,3\n" + csv_row(sample_record(2)) + "\n");
-  EXPECT_NE(error_of([&] { read_results(path); }).find("line 3"), std::string::npos);
+  EXPECT_NE(user_error([&] { read_results(path); }).find("line 3"), std::string::npos);
 }
 
 TEST(ResultsFile, ACrashedRowIsSupersededByALaterRowOfItsSeed) {
@@ -175,19 +169,19 @@ TEST(ResultsFile, ACrashedRowIsSupersededByALaterRowOfItsSeed) {
   expect_same(c.records[2], sample_record(3));
   // A row that did not crash is final: another row of its seed is an error.
   write_text(path, header(settings) + csv_row(sample_record(2)) + "\n" + csv_row(crashed) + "\n");
-  EXPECT_NE(error_of([&] { read_results(path); }).find("line 4: expected each seed once"),
+  EXPECT_NE(user_error([&] { read_results(path); }).find("line 4: expected each seed once"),
             std::string::npos);
 }
 
 TEST(ResultsFile, DifferentSettingsAreNamed) {
   const Json found = {{"method", "safe"}, {"discretisation", {{"splits", 128}, {"grid", 15}}}};
   const Json wanted = {{"method", "classical"}, {"discretisation", {{"splits", 64}, {"grid", 15}}}};
-  const std::string e = error_of([&] { check_settings(found, wanted, "r.csv"); });
+  const std::string e = user_error([&] { check_settings(found, wanted, "r.csv"); });
   EXPECT_NE(e.find("r.csv: settings"), std::string::npos) << e;
   EXPECT_NE(e.find("method \"safe\" in the file, \"classical\" now"), std::string::npos) << e;
   EXPECT_NE(e.find("discretisation.splits 128 in the file, 64 now"), std::string::npos) << e;
   EXPECT_EQ(e.find("grid"), std::string::npos) << e;
-  EXPECT_EQ(error_of([&] { check_settings(found, found, "r.csv"); }), "(no UserError)");
+  EXPECT_EQ(user_error([&] { check_settings(found, found, "r.csv"); }), "");  // no error
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "frontend/errors.hpp"
 #include "runtime/planner/setup.hpp"
 #include "step_problem.hpp"
+#include "tests/user_error.hpp"
 
 namespace safemotion::planner {
 namespace {
@@ -17,14 +18,7 @@ namespace {
 using testing::step_model;
 using testing::step_problem;
 
-std::string user_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using safemotion::test_support::user_error;
 
 const Constraint* find(const std::vector<Constraint>& cs, const std::string& name) {
   for (const Constraint& c : cs)

@@ -13,6 +13,7 @@
 
 #include "frontend/errors.hpp"
 #include "runtime/problem/problem_file.hpp"
+#include "tests/user_error.hpp"
 
 namespace safemotion {
 namespace {
@@ -30,16 +31,7 @@ Problem parse_text(const std::string& text) {
 
 const char* const kModel = "model: {urdf: hoap3.urdf, root: l_sole, tip: r_sole}\n";
 
-// The message of the UserError `f` throws ("" when it throws none).
-template <typename F>
-std::string user_error(F f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using safemotion::test_support::user_error;
 
 void expect_paper_step(const Problem& p, double step, int intervals) {
   EXPECT_EQ(p.model.urdf, (fs::path(kHoap3Dir) / "hoap3.urdf").lexically_normal().string());
