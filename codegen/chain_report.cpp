@@ -8,6 +8,7 @@
 #include "codegen/interpreter.hpp"
 #include "codegen/text_escape.hpp"
 #include "frontend/mirror_pairs.hpp"
+#include "frontend/mirror_signs.hpp"
 
 namespace safemotion {
 namespace {
@@ -34,6 +35,31 @@ nlohmann::json vec_json(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
 
 /// NAME for the human summary.
 std::string shown(const std::string& name) { return codegen::hex_escaped(name, "\\"); }
+
+std::vector<std::string> joint_names(const Model& m) {
+  std::vector<std::string> names;
+  for (const ChainJoint& j : m.joints) names.push_back(j.name);
+  return names;
+}
+
+/// The pairing by name with the mirrored posture's signs from the chain, when it pairs any joints
+/// and the chain mirrors under it (else the signs stay +1 and WHY_UNSIGNED says why).
+struct SignedPairs : MirrorPairing {
+  std::string why_unsigned;
+};
+SignedPairs signed_pairs(const Model& m) {
+  SignedPairs p;
+  static_cast<MirrorPairing&>(p) = pair_mirror_joints(joint_names(m));
+  bool swapped = false;
+  for (size_t i = 0; i < p.partner.size(); ++i) swapped = swapped || p.partner[i] != int(i);
+  if (!swapped) return p;
+  try {
+    p.sign = mirror_signs(m, p.partner);
+  } catch (const std::invalid_argument& e) {
+    p.why_unsigned = e.what();
+  }
+  return p;
+}
 
 }  // namespace
 
@@ -90,9 +116,8 @@ std::string chain_summary(const Model& m) {
       out += "  " + shown(f.name) + " on " + shown(f.parent) + buf;
     }
   }
-  std::vector<std::string> names;
-  for (const ChainJoint& j : m.joints) names.push_back(j.name);
-  const MirrorPairing pairs = pair_mirror_joints(names);
+  const SignedPairs pairs = signed_pairs(m);
+  const std::vector<std::string> names = joint_names(m);
   bool sided = false;  // any joint paired with another, or named as sided without a partner
   for (size_t i = 0; i < names.size(); ++i)
     sided = sided || pairs.partner[i] != static_cast<int>(i) || pairs.how[i] == "unpaired";
@@ -102,16 +127,21 @@ std::string chain_summary(const Model& m) {
         "\nmirror pairs for cyclic steps: none (no left/right joint names; a problem file's "
         "mirror: map can give pairs)\n";
   } else {
-    out += "\nmirror pairs for cyclic steps (by name; a problem file's mirror: map overrides):\n";
+    out +=
+        "\nmirror pairs for cyclic steps (by name; a problem file's mirror: map overrides; "
+        "(-): the value changes sign in the mirror image):\n";
+    if (!pairs.why_unsigned.empty())
+      out += "  no mirror image under these pairs: " + pairs.why_unsigned + "\n";
   }
   std::string itself;
   for (size_t i = 0; i < names.size(); ++i) {
     const size_t k = static_cast<size_t>(pairs.partner[i]);
+    const char* flip = pairs.sign[i] < 0 ? " (-)" : "";
     if (k == i)
-      itself += (itself.empty() ? "" : ", ") + shown(names[i]) +
+      itself += (itself.empty() ? "" : ", ") + shown(names[i]) + flip +
                 (pairs.how[i] == "unpaired" ? " (sided, no partner)" : "");
     else if (k > i)
-      out += "  " + shown(names[i]) + " <-> " + shown(names[k]) + "\n";
+      out += "  " + shown(names[i]) + " <-> " + shown(names[k]) + flip + "\n";
   }
   if (sided && !itself.empty()) out += "  itself: " + itself + "\n";
   out += "\nbodies (links lumped, fixed joints merged: " + std::to_string(m.merged_fixed.size()) +
@@ -131,14 +161,14 @@ namespace {
 
 /// Each joint's mirror partner by name, and how it was found (central, name, unpaired).
 nlohmann::json mirror_json(const Model& m) {
-  std::vector<std::string> names;
-  for (const ChainJoint& j : m.joints) names.push_back(j.name);
-  const MirrorPairing pairs = pair_mirror_joints(names);
+  const SignedPairs pairs = signed_pairs(m);
+  const std::vector<std::string> names = joint_names(m);
   nlohmann::json out = nlohmann::json::array();
   for (size_t i = 0; i < names.size(); ++i)
     out.push_back({{"joint", names[i]},
                    {"partner", names[static_cast<size_t>(pairs.partner[i])]},
-                   {"how", pairs.how[i]}});
+                   {"how", pairs.how[i]},
+                   {"sign", pairs.sign[i]}});
   return out;
 }
 

@@ -7,6 +7,7 @@ add_library(safemotion_frontend
   chain_builder.cpp
   model.cpp
   mirror_pairs.cpp
+  mirror_signs.cpp
   name_suggestions.cpp
 )
 target_include_directories(safemotion_frontend PUBLIC ${PROJECT_SOURCE_DIR})

@@ -78,6 +78,7 @@ MirrorPairing pair_mirror_joints(const std::vector<std::string>& joints,
   MirrorPairing p;
   p.partner.assign(joints.size(), -1);
   p.how.assign(joints.size(), "");
+  p.sign.assign(joints.size(), 1);
   const auto find = [&](const std::string& name) {
     const auto it = index.find(name);
     if (it == index.end())

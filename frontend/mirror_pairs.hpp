@@ -20,6 +20,10 @@ std::optional<std::string> mirrored_name(const std::string& name);
 
 struct MirrorPairing {
   std::vector<int> partner;  // joint i mirrors joint partner[i] (partner[i] == i: itself)
+  /// The mirrored posture's signs: joint i takes sign[i] times partner[i]'s value. The names
+  /// cannot tell them: +1 here, derived from the kinematics by mirror_signs
+  /// (frontend/mirror_signs.hpp) where a chain is at hand.
+  std::vector<int> sign;
   /// How each pair was found: "name" (the conventions), "map" (the explicit map) or "central".
   std::vector<std::string> how;
   /// Sided joints whose partner is not among the joints: "JOINT (no PARTNER)".

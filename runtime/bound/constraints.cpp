@@ -133,7 +133,7 @@ std::vector<Constraint> build_constraints(const Model& model, const KernelSet& k
       out.back().at = at;
     }
   };
-  corners("swing_clearance", -1.0, -o.swing_clearance, std::nullopt);
+  corners("swing_clearance", -1.0, -(o.swing_clearance - o.swing_ground_band), std::nullopt);
   const double flat = o.swing_clearance + kFlatBand;
   if (o.swing_flat_start) corners("swing_flat_start", 1.0, flat, 0.0);
   if (o.swing_flat_end) corners("swing_flat_end", 1.0, flat, 1.0);

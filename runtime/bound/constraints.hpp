@@ -47,9 +47,16 @@ struct ConstraintOptions {
   /// inner pyramid |f_x|, |f_y| <= (mu / sqrt 2) f_z, which lies inside the cone.
   std::optional<double> friction;
   std::optional<double> clearance;  // tip z >= clearance
-  /// The swing sole (tip frame): every corner's height in the root frame >= swing_clearance.
+  /// The swing sole (tip frame): every corner's height in the root frame >= swing_clearance -
+  /// swing_ground_band.
   Polygon swing_sole;
   double swing_clearance = 0.0;
+  /// 0, or kFlatBand for a mirrored or periodic step: its end posture is the start's mirror
+  /// image, which puts the new swing sole (the old stance sole) as far below the new stance plane
+  /// as the old swing sole started above the old one; with the start flat on the ground (within
+  /// kFlatBand above it) both soles are on the ground to within kFlatBand at the exchange, the
+  /// contact tolerance every step already has (see kFlatBand), and never deeper than that.
+  double swing_ground_band = 0.0;
   /// With a swing sole: every corner at least swing_lift above the ground at s = swing_lift_at
   /// (instant rows), which proves the lowest corner lifts by that much in any window around it.
   std::optional<double> swing_lift;

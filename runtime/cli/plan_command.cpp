@@ -1,6 +1,7 @@
 // `safeplan plan`: one solve of a problem file, the trajectory written with its certificate, and
 // a human summary on stdout (docs/DESIGN.md, section 8).
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "frontend/errors.hpp"
@@ -11,9 +12,48 @@
 #include "runtime/planner/plan.hpp"
 #include "runtime/planner/setup.hpp"
 #include "runtime/planner/summary.hpp"
+#include "runtime/planner/walk.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion {
+namespace {
+
+/// The chain of P's model block with its kernels, after the checks that come before any compile.
+ModelWithKernels checked_kernels(const Problem& p) {
+  Model chain = load_chain_model(p.model, ".", p.source);
+  print_model_warnings(chain, "safeplan");
+  // Refused before kernels are compiled: a pairing that is not one, a limit not given.
+  planner::problem_mirror_pairing(p, chain);
+  {
+    const Model limited = planner::apply_limit_overrides(chain, p.limits, p.source);
+    planner::check_stated_limits(limited, planner::problem_constraint_options(p, limited));
+  }
+  return with_kernels(std::move(chain), p.source, shipped_kernels(), kernel_needs(p));
+}
+
+/// A walk (runtime/planner/walk.hpp): the steps' summaries, then the walk's line.
+int plan_walk_command(const Problem& p, const std::string& output,
+                      const planner::PlanOptions& options) {
+  std::map<std::string, ModelWithKernels> chains;  // by stance sole: two chains for a walk
+  const auto kernels = [&](const Problem& step) -> const ModelWithKernels& {
+    auto it = chains.find(step.model.root);
+    if (it == chains.end()) it = chains.emplace(step.model.root, checked_kernels(step)).first;
+    return it->second;
+  };
+  const planner::WalkResult w = planner::plan_walk(p, kernels, options);
+  if (!w.document.is_null()) planner::write_walk(output, w);
+  std::ostream& out = w.exit_code == 0 ? std::cout : std::cerr;
+  for (size_t k = 0; k < w.results.size(); ++k)
+    out << (k == 0 ? "step 1 (and every odd step), stance "
+                   : "step 2 (and every even step), stance ")
+        << w.problems[k].model.root << ":\n"
+        << planner::plan_summary(w.problems[k], w.results[k]);
+  out << "safeplan: walk: " << w.message
+      << (w.document.is_null() ? "; nothing written" : "; wrote " + output) << "\n";
+  return w.exit_code;
+}
+
+}  // namespace
 
 Command add_plan_command(CLI::App& app) {
   struct Flags {
@@ -39,19 +79,11 @@ Command add_plan_command(CLI::App& app) {
                                      "Ipopt's options: coin-or.github.io/Ipopt/OPTIONS"));
         check_output_location(f->output);  // before the solve, not after it
         const Problem p = f->problem.read();
-        Model chain = load_chain_model(p.model, ".", p.source);
-        print_model_warnings(chain, "safeplan");
-        // Refused before kernels are compiled: a pairing that is not one, a limit not given.
-        planner::problem_mirror_pairing(p, chain);
-        {
-          const Model limited = planner::apply_limit_overrides(chain, p.limits, p.source);
-          planner::check_stated_limits(limited, planner::problem_constraint_options(p, limited));
-        }
-        const ModelWithKernels mk =
-            with_kernels(std::move(chain), p.source, shipped_kernels(), kernel_needs(p));
         planner::PlanOptions options;
         options.verbose = f->verbose;
         options.ipopt_options = f->ipopt;
+        if (p.walk) return plan_walk_command(p, f->output, options);
+        const ModelWithKernels mk = checked_kernels(p);
         const planner::PlanResult r = planner::plan(p, mk, options);
         if (r.document) planner::write_plan(f->output, r);
         if (!r.document && r.failed_document) planner::write_failed_plan(f->output, r);

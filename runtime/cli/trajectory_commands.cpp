@@ -16,6 +16,7 @@
 #include "runtime/planner/certify.hpp"
 #include "runtime/planner/integrity.hpp"
 #include "runtime/planner/setup.hpp"
+#include "runtime/planner/walk.hpp"
 #include "runtime/problem/problem_file.hpp"
 
 namespace safemotion {
@@ -105,16 +106,111 @@ Command add_bound_command(CLI::App& app) {
           }};
 }
 
+namespace {
+
+struct VerifyFlags {
+  std::string file, problem, urdf;
+  int samples = 100000;
+  bool allow_out_of_range_locks = false;
+};
+
+/// Verifies DOC (read from SOURCE; its URDF path relative to DIR) against TRUSTED when not null:
+/// the report, with what is wrong printed to stderr (each line after LABEL, which names a walk's
+/// step). CERTIFIED tells the verdict.
+nlohmann::ordered_json verify_document(TrajectoryDocument doc, const std::string& dir,
+                                       const std::string& source, const std::string& label,
+                                       const VerifyFlags& f, const Problem* trusted,
+                                       bool& certified) {
+  certified = false;
+  const std::string at = "verify: " + label;
+  doc.model.allow_out_of_range_locks = f.allow_out_of_range_locks;
+  if (!f.urdf.empty())
+    doc.model.urdf = std::filesystem::absolute(f.urdf).lexically_normal().string();
+  Model model = load_chain_model(doc.model, dir, source);
+  // Which robot the verdict is about: the file names it unless --urdf does.
+  std::cerr << at << "against " << model.urdf_path << " (chain model hash "
+            << codegen::model_hash(model) << (f.urdf.empty() ? ", named by the file" : "") << ")\n";
+  print_model_warnings(model, "verify");
+  // A certificate made for another model is void: say so before any kernel is looked up or
+  // compiled for this one.
+  if (const std::string stale = planner::stale_model_hash(doc, model); !stale.empty()) {
+    const std::string now = codegen::model_hash(model);
+    std::cerr << at << "the model changed since the certificate was made (model hash " << stale
+              << " in the file, " << now << " from the URDF now): plan the motion again for this "
+              << "model\n";
+    return {{"file", source},
+            {"certified", false},
+            {"integrity", {{"model_hash", {{"file", stale}, {"current", now}, {"match", false}}}}}};
+  }
+  const ModelWithKernels mk =
+      with_kernels(std::move(model), source, shipped_kernels(), planner::verify_kernel_needs(doc));
+  const planner::Verification v =
+      planner::verify_trajectory(doc, mk, source, f.samples, {}, trusted);
+  for (const std::string& p : v.problems) std::cerr << at << p << "\n";
+  for (const auto& line : v.report["coverage"]["not_checked"])
+    std::cerr << at << line.get<std::string>() << "\n";
+  certified = v.certified;
+  return v.report;
+}
+
+/// A walk document (runtime/planner/walk.hpp): every step verified as a trajectory (against the
+/// trusted walk's step problem when --problem is given), each step standing on the sole the
+/// previous one swung, and the joint positions and velocities continuous across steps.
+int verify_walk(const nlohmann::ordered_json& walk, const VerifyFlags& f) {
+  const std::string dir = std::filesystem::path(f.file).parent_path().string();
+  const auto it = walk.find("steps");
+  if (it == walk.end() || !it->is_array() || it->empty())
+    throw UserError(describe(f.file, "steps", "a non-empty array of trajectory documents",
+                             it == walk.end() ? "nothing" : it->dump().substr(0, 40)));
+  std::optional<Problem> trusted;
+  if (!f.problem.empty()) {
+    trusted = read_problem_file(f.problem);
+    if (!trusted->walk)
+      throw UserError(describe(f.problem, "walk", "a walk block, for a walk document", "none"));
+  }
+  std::vector<std::string> problems;
+  if (trusted && trusted->walk->steps != static_cast<int>(it->size()))
+    problems.push_back(f.problem + " plans " + std::to_string(trusted->walk->steps) +
+                       " steps, the walk has " + std::to_string(it->size()));
+  std::vector<TrajectoryDocument> docs;
+  nlohmann::ordered_json reports = nlohmann::ordered_json::array();
+  bool certified = true;
+  for (size_t k = 0; k < it->size(); ++k) {
+    const std::string source = f.file + ": steps[" + std::to_string(k) + "]";
+    docs.push_back(parse_trajectory((*it)[k], source));
+    if (k > 0 && docs[k].model.root != docs[k - 1].model.tip)
+      problems.push_back(source + " stands on " + docs[k].model.root + ", not on " +
+                         docs[k - 1].model.tip + " where the previous step put its foot");
+    std::optional<Problem> step;
+    if (trusted) step = planner::walk_step_problem(*trusted, static_cast<int>(k));
+    bool ok = false;
+    reports.push_back(verify_document(docs[k], dir.empty() ? "." : dir, source,
+                                      "step " + std::to_string(k + 1) + ": ", f,
+                                      step ? &*step : nullptr, ok));
+    certified = certified && ok;
+  }
+  const nlohmann::ordered_json continuity = planner::walk_continuity(docs, problems);
+  for (const std::string& p : problems) std::cerr << "verify: " << p << "\n";
+  certified = certified && problems.empty();
+  const nlohmann::ordered_json report = {{"file", f.file},
+                                         {"format", planner::kWalkFormat},
+                                         {"certified", certified},
+                                         {"continuity", continuity},
+                                         {"steps", reports}};
+  std::cout << report.dump(2) << "\n";
+  std::cerr << "verify: walk of " << it->size()
+            << " steps: " << (certified ? "every step certified, continuous" : "NOT certified")
+            << "\n";
+  return certified ? 0 : 1;
+}
+
+}  // namespace
+
 Command add_verify_command(CLI::App& app) {
-  struct Flags {
-    std::string file, problem, urdf;
-    int samples = 100000;
-    bool allow_out_of_range_locks = false;
-  };
-  auto f = std::make_shared<Flags>();
+  auto f = std::make_shared<VerifyFlags>();
   CLI::App* cmd =
       app.add_subcommand("verify", "dense sampling and guaranteed bounds (exit 0 iff safe)");
-  cmd->add_option("TRAJ", f->file, "trajectory file (JSON)")->required();
+  cmd->add_option("TRAJ", f->file, "trajectory or walk file (JSON)")->required();
   cmd->add_option("--samples", f->samples, "dense samples")->check(CLI::Range(2, 1 << 28));
   cmd->add_option("--problem", f->problem,
                   "check the constraints of this problem file (one you trust) instead of those "
@@ -124,43 +220,18 @@ Command add_verify_command(CLI::App& app) {
                   "trajectory names");
   add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
-            TrajectoryDocument doc = read_trajectory_file(f->file);
-            doc.model.allow_out_of_range_locks = f->allow_out_of_range_locks;
-            if (!f->urdf.empty())
-              doc.model.urdf = std::filesystem::absolute(f->urdf).lexically_normal().string();
-            const std::string dir = std::filesystem::path(f->file).parent_path().string();
-            Model model = load_chain_model(doc.model, dir.empty() ? "." : dir, f->file);
-            // Which robot the verdict is about: the file names it unless --urdf does.
-            std::cerr << "verify: against " << model.urdf_path << " (chain model hash "
-                      << codegen::model_hash(model)
-                      << (f->urdf.empty() ? ", named by the file" : "") << ")\n";
-            print_model_warnings(model, "verify");
-            // A certificate made for another model is void: say so before any kernel is
-            // looked up or compiled for this one.
-            if (const std::string stale = planner::stale_model_hash(doc, model); !stale.empty()) {
-              const std::string now = codegen::model_hash(model);
-              const nlohmann::ordered_json report = {
-                  {"file", f->file},
-                  {"certified", false},
-                  {"integrity",
-                   {{"model_hash", {{"file", stale}, {"current", now}, {"match", false}}}}}};
-              std::cout << report.dump(2) << "\n";
-              std::cerr << "verify: the model changed since the certificate was made (model hash "
-                        << stale << " in the file, " << now
-                        << " from the URDF now): plan the motion again for this model\n";
-              return 1;
-            }
-            const ModelWithKernels mk = with_kernels(std::move(model), f->file, shipped_kernels(),
-                                                     planner::verify_kernel_needs(doc));
+            const nlohmann::ordered_json json = read_json_file(f->file);
+            if (json.is_object() && json.value("format", "") == planner::kWalkFormat)
+              return verify_walk(json, *f);
             std::optional<Problem> trusted;
             if (!f->problem.empty()) trusted = read_problem_file(f->problem);
-            const planner::Verification v = planner::verify_trajectory(
-                doc, mk, f->file, f->samples, {}, trusted ? &*trusted : nullptr);
-            std::cout << v.report.dump(2) << "\n";
-            for (const std::string& p : v.problems) std::cerr << "verify: " << p << "\n";
-            for (const auto& line : v.report["coverage"]["not_checked"])
-              std::cerr << "verify: " << line.get<std::string>() << "\n";
-            return v.certified ? 0 : 1;
+            const std::string dir = std::filesystem::path(f->file).parent_path().string();
+            bool certified = false;
+            const nlohmann::ordered_json report =
+                verify_document(parse_trajectory(json, f->file), dir.empty() ? "." : dir, f->file,
+                                "", *f, trusted ? &*trusted : nullptr, certified);
+            std::cout << report.dump(2) << "\n";
+            return certified ? 0 : 1;
           }};
 }
 

@@ -13,6 +13,7 @@ add_library(safemotion_planner
   ipopt_solver.cpp
   certify.cpp
   continuity.cpp
+  walk.cpp
   integrity.cpp
   plan.cpp
   step_figures.cpp

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <optional>
-#include <random>
 #include <sstream>
 
 #include "frontend/errors.hpp"
@@ -107,23 +106,6 @@ std::string number(double v) {
   s.precision(12);
   s << v;
   return s.str();
-}
-
-/// Sample postures for the symmetry check: uniform within the joint limits (or [-1, 1]).
-std::vector<std::vector<double>> sample_postures(const Model& model, int count) {
-  std::mt19937_64 rng(20240611);
-  std::vector<std::vector<double>> out;
-  for (int c = 0; c < count; ++c) {
-    std::vector<double> q;
-    for (const ChainJoint& j : model.joints) {
-      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-      const double lo = j.limits.has_position ? j.limits.lower : -1.0;
-      const double hi = j.limits.has_position ? j.limits.upper : 1.0;
-      q.push_back(lo + (hi - lo) * u);
-    }
-    out.push_back(std::move(q));
-  }
-  return out;
 }
 
 std::vector<std::string> joint_names(const Model& model) {
@@ -265,22 +247,18 @@ MirrorPairing problem_mirror_pairing(const Problem& problem, const Model& model)
                              list + ": it would mirror itself",
                              "pair them in a mirror: {JOINT: JOINT} block, or plan cyclic: none"));
   }
-  return p;
-}
-
-MirrorDeviation mirror_deviation(const Model& model, const KernelSet& k,
-                                 const std::vector<int>& partner) {
-  MirrorDeviation d;
-  for (const std::vector<double>& q : sample_postures(model, 4)) {
-    std::vector<double> mq(q.size());
-    for (size_t i = 0; i < q.size(); ++i) mq[i] = q[static_cast<size_t>(partner[i])];
-    const Pose expect = mirrored_inverse(pose_at(k, q)), got = pose_at(k, mq);
-    for (int i = 0; i < 3; ++i)
-      d.position = std::fmax(d.position, std::fabs(expect.p[i] - got.p[i]));
-    for (int i = 0; i < 9; ++i)
-      d.rotation = std::fmax(d.rotation, std::fabs(expect.r[i] - got.r[i]));
+  bool swapped = false;  // a chain with no pair (an arm) returns to its own posture: S = I
+  for (size_t i = 0; i < p.partner.size(); ++i) swapped = swapped || p.partner[i] != int(i);
+  if (problem.cyclic != CyclicMode::None && swapped) {
+    try {
+      p.sign = mirror_signs(model, p.partner);
+    } catch (const std::invalid_argument& e) {
+      throw UserError(
+          describe(problem.source, "mirror", "left and right joints that mirror each other",
+                   e.what(), "pair them in a mirror: {JOINT: JOINT} block, or plan cyclic: none"));
+    }
   }
-  return d;
+  return p;
 }
 
 bool swing_sole_flat(const Problem& problem, const PoseTarget& target) {
@@ -290,15 +268,15 @@ bool swing_sole_flat(const Problem& problem, const PoseTarget& target) {
 
 BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, const KernelSet& k) {
   BoundaryChoice out;
-  if (problem.cyclic != CyclicMode::None && swing_sole_flat(problem, problem.start))
+  if (problem.cyclic != CyclicMode::None && swing_sole_flat(problem, problem.start) &&
+      swing_sole_flat(problem, problem.end))
     throw UserError(describe(
-        problem.source, "trajectory.cyclic",
-        "cyclic: none for a swing sole that starts flat on the ground (swing.sole with start z = "
-        "swing.clearance, pitch 0)",
-        cyclic_name(problem.cyclic),
-        "the mirrored end posture puts the new swing sole as far below the ground as the old one "
-        "starts above it, so only an exact contact works, which no solver reaches; plan "
-        "rest-to-rest (cyclic: none, boundary.rest: true)"));
+        problem.source, "boundary.end",
+        "no end pose flat on the ground under the " + std::string(cyclic_name(problem.cyclic)) +
+            " condition (it follows from the start's)",
+        "z = swing.clearance and pitch 0 at both ends",
+        "the mirrored end posture lands the new swing sole up to " + number(kFlatBand) +
+            " m below the ground where the start is up to that much above it: drop boundary.end"));
   const bool planar = pure_pitch(model, k);
   out.planar = planar;
   const Pose zero = pose_at(k, std::vector<double>(static_cast<size_t>(model.nq()), 0.0));
@@ -358,10 +336,12 @@ BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, c
     bool complete = true;
     for (PoseComponent c : kAll)
       if ((!planar || in_plane(c)) && !target_of(problem.start, c)) complete = false;
-    const std::vector<int> mirror = problem_mirror_pairing(problem, model).partner;
+    const MirrorPairing mirror = out.mirror = problem_mirror_pairing(problem, model);
     bool identity = true;
-    for (size_t i = 0; i < mirror.size(); ++i) identity = identity && mirror[i] == int(i);
-    const MirrorDeviation d = identity ? MirrorDeviation{} : mirror_deviation(model, k, mirror);
+    for (size_t i = 0; i < mirror.partner.size(); ++i)
+      identity = identity && mirror.partner[i] == int(i);
+    const MirrorDeviation d =
+        identity ? MirrorDeviation{} : mirror_deviation(model, mirror.partner, mirror.sign);
     const auto [position_tol, angle_tol] = problem.mirror_tolerance;
     const bool symmetric = d.position <= position_tol && d.rotation <= angle_tol;
     const std::string deviation = number(d.position) + " m and " + number(d.rotation) + " rad";

@@ -12,8 +12,9 @@
 //  - a planar chain's tip y, roll and yaw are constant: a target for one of them is checked
 //    against that constant (UserError if it differs) and dropped;
 //  - with CyclicMode::Mirror or Periodic the final posture is the initial one with the legs
-//    swapped. When the chain is left-right symmetric (checked numerically: pose(mirror(q)) =
-//    M pose(q)^-1 M for sample postures, M the reflection y -> -y, to within the problem's
+//    swapped and the roll and yaw joints turned the other way (frontend/mirror_signs.hpp). When
+//    the chain is left-right symmetric (checked numerically: pose(S q) = M pose(q)^-1 M for
+//    sample postures, M the reflection y -> -y, to within the problem's
 //    mirror_tolerance), the final tip pose is M T0^-1 M for the initial tip pose T0 (to within
 //    the deviation, which a note states); an end component that equals that image of a fully
 //    specified start pose is implied and dropped (otherwise its Jacobian row would repeat a start
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "frontend/mirror_pairs.hpp"
+#include "frontend/mirror_signs.hpp"
 #include "frontend/model.hpp"
 #include "runtime/kernels/kernel_set.hpp"
 #include "runtime/problem/problem.hpp"
@@ -59,6 +61,7 @@ struct BoundaryChoice {
   bool end_implied = false;              // every end target was implied by the mirror condition
   bool planar = false;  // pitch by the planar formula (a planar chain whose tip turns about y)
   std::vector<std::string> notes;  // what was dropped, and why
+  MirrorPairing mirror;            // under a mirror or periodic condition: pairs and signs
 };
 
 /// True when PROBLEM has a swing sole and TARGET puts it flat at the clearance height (z =
@@ -69,24 +72,18 @@ bool swing_sole_flat(const Problem& problem, const PoseTarget& target);
 
 /// The equalities for PROBLEM's start and end targets on MODEL (kernels K). Throws UserError
 /// (naming problem.source) for a target a planar chain cannot reach (y, roll, yaw not its
-/// constants), and for a swing sole flat on the ground at the start under a mirror or periodic
+/// constants), and for a swing sole flat on the ground at both ends under a mirror or periodic
 /// condition (the mirrored end posture puts the new swing sole as far below the ground as the
-/// old one started above it: only an exact 0 works, which no solver reaches).
+/// old one started above it, within the band ConstraintOptions::swing_ground_band allows: an
+/// end flat above the ground as well would leave only an exact 0, which no solver reaches).
 BoundaryChoice boundary_equalities(const Problem& problem, const Model& model, const KernelSet& k);
 
 /// The mirror pairing of the chain's joints for PROBLEM: its explicit `mirror` map, the others by
-/// name (frontend/mirror_pairs.hpp). Throws UserError (naming problem.source) for a map that
-/// names a joint off the chain or pairs one twice, and, with cyclic mirror or periodic, for a
-/// sided joint whose partner is not on the chain (it would mirror itself, silently).
+/// name (frontend/mirror_pairs.hpp), with the signs of the mirrored posture derived from the
+/// chain (frontend/mirror_signs.hpp) under a mirror or periodic condition. Throws UserError
+/// (naming problem.source) for a map that names a joint off the chain or pairs one twice, and,
+/// with cyclic mirror or periodic, for a sided joint whose partner is not on the chain (it would
+/// mirror itself, silently) and for a pair that does not move as mirror images.
 MirrorPairing problem_mirror_pairing(const Problem& problem, const Model& model);
-
-/// How far the chain is from a mirror image of itself under PARTNER (see the header comment):
-/// the largest position (metres) and rotation-matrix entry (about radians) deviation of
-/// pose(mirror(q)) from M pose(q)^-1 M over sample postures.
-struct MirrorDeviation {
-  double position = 0.0, rotation = 0.0;
-};
-MirrorDeviation mirror_deviation(const Model& model, const KernelSet& k,
-                                 const std::vector<int>& partner);
 
 }  // namespace safemotion::planner

@@ -321,7 +321,7 @@ Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKer
                          {"residual", residuals}};
   }
   r["boundary"] = boundary;
-  if (!check_continuity(doc, source, trusted, r["continuity"], v.problems))
+  if (!check_continuity(doc, mk.model, source, trusted, r["continuity"], v.problems))
     r["certified"] = v.certified = false;
   if (doc.extra.contains("certificate") && doc.extra["certificate"].is_object() &&
       doc.extra["certificate"].contains("certified"))

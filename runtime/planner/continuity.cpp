@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "frontend/errors.hpp"
+#include "frontend/mirror_signs.hpp"
 
 namespace safemotion::planner {
 namespace {
@@ -88,7 +90,7 @@ double end_derivative(const Trajectory& trajectory, int joint, int order, bool a
   return q[static_cast<size_t>(at_end ? n - 1 - order : 0)];
 }
 
-bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
+bool check_continuity(const TrajectoryDocument& doc, const Model& model, const std::string& source,
                       const Problem* trusted, Json& report, std::vector<std::string>& problems) {
   const Json empty = Json::object();
   const Json& problem = doc.extra.contains("problem") && doc.extra["problem"].is_object()
@@ -103,19 +105,34 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
   const std::vector<int> mirror = trusted
                                       ? trusted_mirror_permutation(doc.model.joints, *trusted)
                                       : file_mirror_permutation(doc.model.joints, problem, source);
+  // The signs of the mirrored posture, from the chain (never from the file).
+  std::vector<int> sign(mirror.size(), 1);
+  std::string unmirrored;
+  bool swapped = false;
+  for (size_t i = 0; i < mirror.size(); ++i) swapped = swapped || mirror[i] != int(i);
+  if (swapped && static_cast<int>(mirror.size()) == model.nq()) {
+    try {
+      sign = mirror_signs(model, mirror);
+    } catch (const std::invalid_argument& e) {
+      unmirrored = e.what();
+    }
+  }
   const double T = t.duration();
   const int n = t.basis().num_control_points();
   double position = 0.0, velocity = 0.0, still = 0.0, acceleration = 0.0;
   for (int i = 0; i < t.num_joints(); ++i) {
     const int m = mirror[static_cast<size_t>(i)];
+    const double s = sign[static_cast<size_t>(i)];
     position = std::fmax(position, std::fabs(t.control_points(i)[static_cast<size_t>(n - 1)] -
-                                             t.control_points(m)[0]));
+                                             s * t.control_points(m)[0]));
     const double v0 = end_derivative(t, i, 1, false) / T, v1 = end_derivative(t, i, 1, true) / T;
-    velocity = std::fmax(velocity, std::fabs(v1 - end_derivative(t, m, 1, false) / T));
+    velocity = std::fmax(velocity, std::fabs(v1 - s * end_derivative(t, m, 1, false) / T));
     still = std::fmax(still, std::fmax(std::fabs(v0), std::fabs(v1)));
     const double a0 = end_derivative(t, i, 2, false), a1 = end_derivative(t, i, 2, true);
     acceleration = std::fmax(acceleration, std::fmax(std::fabs(a0), std::fabs(a1)) / (T * T));
   }
+  // A pairing the chain does not mirror under: no cyclic condition can hold.
+  if (!unmirrored.empty()) position = velocity = std::numeric_limits<double>::quiet_NaN();
 
   // Who states which conditions: the file's problem block, and the user's problem file.
   struct Stated {
@@ -155,6 +172,11 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
                               {"rest", trusted->rest_order >= 1},
                               {"rest_acceleration", trusted->rest_order >= 2}};
   report["tolerance"] = kContinuityTolerance;
+  Json signs = Json::object();
+  for (size_t i = 0; i < sign.size(); ++i)
+    if (sign[i] < 0) signs[doc.model.joints[i]] = -1;
+  report["mirror_signs_negative"] = signs;
+  if (!unmirrored.empty()) report["unmirrored"] = unmirrored;
   bool ok = true;
   Json values = Json::object(), required = Json::array();
   for (const Residual& r : residuals) {
@@ -167,7 +189,10 @@ bool check_continuity(const TrajectoryDocument& doc, const std::string& source,
       if (r.value <= kContinuityTolerance) continue;  // NaN fails
       ok = false;
       problems.push_back("continuity: " + s.by + " states " + condition(s, r.name) + " but " +
-                         r.what + " = " + number(r.value) + " > " + number(kContinuityTolerance));
+                         (std::isnan(r.value)
+                              ? "the chain is no mirror image of itself: " + unmirrored
+                              : std::string(r.what) + " = " + number(r.value) + " > " +
+                                    number(kContinuityTolerance)));
     }
   }
   report["residuals"] = values;

@@ -93,6 +93,11 @@ class PostureProjection {
   /// True when there is an end pose to reach.
   bool has_pose_targets() const { return !start_.empty(); }
 
+  /// Joint I's sign in the mirrored posture.
+  double sign(int i) const {
+    return spec_.mirror_sign.empty() ? 1.0 : spec_.mirror_sign[static_cast<size_t>(i)];
+  }
+
   int rows() const { return static_cast<int>(start_.size() + zmp_.size()); }
 
   /// Residuals R and Jacobian J (rows x joints, row-major) at posture C.
@@ -126,7 +131,8 @@ class PostureProjection {
     if (mirrored_) {
       std::vector<double> min(static_cast<size_t>(nin), 0.0);
       for (int i = 0; i < nj; ++i)
-        min[static_cast<size_t>(i)] = c[static_cast<size_t>(spec_.mirror[static_cast<size_t>(i)])];
+        min[static_cast<size_t>(i)] =
+            sign(i) * c[static_cast<size_t>(spec_.mirror[static_cast<size_t>(i)])];
       k_.jacobian(min.data(), mout.data(), mjac.data());
     }
     for (const auto& [axis, centre] : zmp_) {
@@ -136,10 +142,10 @@ class PostureProjection {
         j[static_cast<size_t>(row * nj + i)] = jac[static_cast<size_t>(o * nin + i)];
       if (mirrored_) {
         v += mout[static_cast<size_t>(o)];
-        // d zmp(mirror(c)) / d c_i = d zmp / d q_mirror(i) at mirror(c)
+        // d zmp(S c) / d c_i = s(i) d zmp / d q_mirror(i) at S c (a pair shares its sign)
         for (int i = 0; i < nj; ++i)
           j[static_cast<size_t>(row * nj + i)] +=
-              mjac[static_cast<size_t>(o * nin + spec_.mirror[static_cast<size_t>(i)])];
+              sign(i) * mjac[static_cast<size_t>(o * nin + spec_.mirror[static_cast<size_t>(i)])];
       }
       r[static_cast<size_t>(row)] = v;
       ++row;
@@ -226,7 +232,7 @@ std::vector<double> initial_guess(const PlannerNlp& nlp, const Model& model, con
   // one, it is projected onto the end's own targets, when there are any and it converges).
   std::vector<double> end_posture(posture.size());
   for (size_t i = 0; i < posture.size(); ++i)
-    end_posture[i] = posture[static_cast<size_t>(map.mirror()[i])];
+    end_posture[i] = map.sign()[i] * posture[static_cast<size_t>(map.mirror()[i])];
   if (map.mode() == CyclicMode::None) {
     PostureProjection end(nlp, problem, 1.0);
     std::vector<double> c = end_posture;

@@ -49,7 +49,7 @@ PlannerNlp::PlannerNlp(const KernelSet& kernels, NlpSpec spec)
     : kernels_(kernels),
       spec_(std::move(spec)),
       basis_(spec_.degree, spec_.control_points),
-      map_(spec_.cyclic, spec_.mirror, spec_.control_points, spec_.rest_order) {
+      map_(spec_.cyclic, spec_.mirror, spec_.control_points, spec_.rest_order, spec_.mirror_sign) {
   if (map_.num_joints() != kernels_.joints)
     throw std::invalid_argument("planner: the mirror map has " + std::to_string(map_.num_joints()) +
                                 " joints, the kernels " + std::to_string(kernels_.joints));

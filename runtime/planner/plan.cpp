@@ -134,6 +134,48 @@ Json failed_json(const PlanResult& r) {
           {"most_violated", worst}};
 }
 
+/// The rest of a plan once its trajectory is known: the certificate, the dense check, the step
+/// figures, the status and the document (with SOLVER as its solver block). R.message becomes
+/// "certified" or why not.
+void finish_plan(PlanResult& r, const Problem& problem, const ModelWithKernels& mk,
+                 const Model& model, const Trajectory& trajectory, const Json& solver,
+                 const PlanOptions& options) {
+  const KernelSet& kernels = *mk.kernels;
+  r.certificate = certify(kernels, trajectory, r.constraints, problem.discretisation);
+  StepFigureSampler sampler(mk.model, kernels, r.constraints);
+  r.dense =
+      dense_check(kernels, trajectory, r.constraints, options.dense_samples, sampler.observer());
+  r.figures = sampler.finish(trajectory);
+  r.certified = r.certificate->certified;
+  const bool safe = problem.discretisation.method == MethodKind::Safe;
+  if (safe && !r.certified) {
+    r.status = "not_certified";
+    r.exit_code = 1;
+    r.message = "the certificate does not hold: " + r.certificate->failure;
+  } else {
+    r.exit_code = 0;
+    r.message = r.certified ? "certified" : "not certified (" + r.certificate->failure + ")";
+  }
+  ModelReference ref = problem.model;
+  ref.joints.clear();
+  for (const ChainJoint& j : mk.model.joints) ref.joints.push_back(j.name);
+  TrajectoryDocument doc{ref, trajectory, Json::object()};
+  Json& extra = doc.extra;
+  extra["problem"] = problem_json(problem, model);
+  extra["method"] = method_json(problem);
+  extra["solver"] = solver;
+  Json cert = certificate_json(*r.certificate, r.constraints);
+  cert["model_hash"] = codegen::model_hash(mk.model);
+  cert["constraints_hash"] = constraint_set_hash(r.constraints, extra["problem"]);
+  if (!safe) cert["note"] = "computed for a classical plan; not required for its status";
+  extra["certificate"] = cert;
+  extra["dense_check"] = dense_json(*r.dense, r.constraints);
+  const Json figures = step_figures_json(*r.figures);
+  if (!figures.empty()) extra["step_figures"] = figures;
+  extra["certified"] = r.certified;
+  r.document = std::move(doc);
+}
+
 }  // namespace
 
 Json safe_discretisation_json(const Discretisation& d) {
@@ -161,7 +203,8 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   PlannerNlp nlp(
       kernels,
       make_nlp_spec(problem, model, tightened(r.constraints, problem.solver.margin), r.boundary));
-  r.x0 = initial_guess(nlp, model, problem, problem.seed);
+  r.x0 = options.initial ? nlp.map().to_parameters(*options.initial)
+                         : initial_guess(nlp, model, problem, problem.seed);
   IpoptSettings settings;
   settings.tol = problem.solver.tol;
   settings.max_iterations = problem.solver.max_iterations;
@@ -215,58 +258,52 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
     return r;
   }
 
-  const Trajectory trajectory = nlp.trajectory(r.solve.x.data());
-  r.certificate = certify(kernels, trajectory, r.constraints, problem.discretisation);
-  StepFigureSampler sampler(mk.model, kernels, r.constraints);
-  r.dense =
-      dense_check(kernels, trajectory, r.constraints, options.dense_samples, sampler.observer());
-  r.figures = sampler.finish(trajectory);
-  r.certified = r.certificate->certified;
-  const bool safe = problem.discretisation.method == MethodKind::Safe;
-  if (safe && !r.certified) {
-    r.status = "not_certified";
-    r.exit_code = 1;
-    r.message =
-        "the safe solve converged but the certificate does not hold: " + r.certificate->failure;
-  } else {
-    r.exit_code = 0;
-    r.message = std::string(method_name(problem.discretisation.method)) + " plan " +
-                r.solve.status + ": cost " + std::to_string(r.solve.cost) + ", " +
-                std::to_string(r.solve.iterations) + " iterations, " +
-                (r.certified ? "certified" : "not certified (" + r.certificate->failure + ")");
-  }
+  finish_plan(r, problem, mk, model, nlp.trajectory(r.solve.x.data()),
+              solver_json(r, problem, nlp, settings), options);
+  r.message = std::string(method_name(problem.discretisation.method)) + " plan " + r.solve.status +
+              ": cost " + std::to_string(r.solve.cost) + ", " + std::to_string(r.solve.iterations) +
+              " iterations, " + r.message;
+  return r;
+}
 
-  TrajectoryDocument doc{ref, trajectory, Json::object()};
-  Json& extra = doc.extra;
-  extra["problem"] = problem_json(problem, model);
-  extra["method"] = method_json(problem);
-  extra["solver"] = solver_json(r, problem, nlp, settings);
-  Json cert = certificate_json(*r.certificate, r.constraints);
-  cert["model_hash"] = codegen::model_hash(mk.model);
-  cert["constraints_hash"] = constraint_set_hash(r.constraints, extra["problem"]);
-  if (!safe) cert["note"] = "computed for a classical plan; not required for its status";
-  extra["certificate"] = cert;
-  extra["dense_check"] = dense_json(*r.dense, r.constraints);
-  const Json figures = step_figures_json(*r.figures);
-  if (!figures.empty()) extra["step_figures"] = figures;
-  extra["certified"] = r.certified;
-  r.document = std::move(doc);
+PlanResult certify_given(const Problem& problem, const ModelWithKernels& mk,
+                         const Trajectory& trajectory, const Json& solver,
+                         const PlanOptions& options) {
+  if (!mk.kernels) throw InternalError("certify_given: no kernels for the model");
+  PlanResult r;
+  r.kernels = mk.origin;
+  check_problem_against_model(problem, *mk.kernels);
+  const Model model = apply_limit_overrides(mk.model, problem.limits, problem.source);
+  const ConstraintOptions rows = problem_constraint_options(problem, model);
+  r.constraints = build_constraints(model, *mk.kernels, rows);
+  check_constraint_set(r.constraints, model, *mk.kernels, rows, problem.degree, problem.source,
+                       "trajectory.degree");
+  r.boundary = boundary_equalities(problem, model, *mk.kernels);
+  r.solve.status = r.status = "given";
+  r.solve.converged = true;
+  r.solve.cost = trajectory.duration();
+  finish_plan(r, problem, mk, model, trajectory, solver, options);
+  r.message = "given trajectory " + r.message;
   return r;
 }
 
 namespace {
 
 /// DOC written to PATH with its URDF path relative to PATH's folder.
-void write_document(const std::string& path, TrajectoryDocument doc) {
+void write_document(const std::string& path, const TrajectoryDocument& doc) {
+  write_trajectory_file(path, with_urdf_relative_to(path, doc));
+}
+
+}  // namespace
+
+TrajectoryDocument with_urdf_relative_to(const std::string& path, TrajectoryDocument doc) {
   namespace fs = std::filesystem;
   const fs::path urdf = fs::absolute(fs::path(doc.model.urdf)).lexically_normal();
   const fs::path dir = fs::absolute(fs::path(path)).lexically_normal().parent_path();
   const fs::path relative = urdf.lexically_relative(dir);
   doc.model.urdf = relative.empty() ? urdf.string() : relative.string();
-  write_trajectory_file(path, doc);
+  return doc;
 }
-
-}  // namespace
 
 void write_plan(const std::string& path, const PlanResult& result) {
   if (!result.document)

@@ -39,6 +39,10 @@ struct PlanOptions {
   bool verbose = false;                    // Ipopt's iteration log
   int dense_samples = 100000;              // the dense check after the solve
   std::vector<std::string> ipopt_options;  // IpoptSettings::extra_options
+  /// Start the solve from this trajectory (its free control points and duration) instead of the
+  /// random guess from the problem's seed; it must have the problem's degree, control points
+  /// and the chain's joints.
+  std::optional<Trajectory> initial;
 };
 
 struct PlanResult {
@@ -77,6 +81,16 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk,
 /// intervals, form, order (Taylor form only), then tol (adaptive bisection) or splits. The
 /// method block of a safe plan and the multistart settings of every batch use it.
 nlohmann::ordered_json safe_discretisation_json(const Discretisation& d);
+
+/// Certifies TRAJECTORY for PROBLEM on MK exactly as plan() certifies a solve's result (the same
+/// rows, certificate, dense check and document), without solving: status "given", and SOLVER as
+/// the document's solver block (where the trajectory came from). Throws UserError as plan().
+PlanResult certify_given(const Problem& problem, const ModelWithKernels& mk,
+                         const Trajectory& trajectory, const nlohmann::ordered_json& solver,
+                         const PlanOptions& options = {});
+
+/// DOC with its URDF path relative to the directory of PATH (where DOC will be written).
+TrajectoryDocument with_urdf_relative_to(const std::string& path, TrajectoryDocument doc);
 
 /// Writes result.document to PATH atomically, with the URDF path made relative to PATH's
 /// directory. Throws UserError when there is no document or it cannot be written.

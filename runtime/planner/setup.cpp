@@ -140,6 +140,7 @@ ConstraintOptions problem_constraint_options(const Problem& problem, const Model
     o.swing_lift_at = problem.swing_lift_at();
     o.swing_flat_start = swing_sole_flat(problem, problem.start);
     o.swing_flat_end = swing_sole_flat(problem, problem.end);
+    if (problem.cyclic != CyclicMode::None) o.swing_ground_band = kFlatBand;
   }
   if (has_contact_rows(o)) o.min_normal_force = normal_force_minimum(problem.normal_min, model);
   return o;
@@ -233,7 +234,9 @@ NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Co
   spec.control_points = problem.control_points;
   spec.cyclic = problem.cyclic;
   spec.rest_order = problem.rest_order;
-  spec.mirror = problem_mirror_pairing(problem, model).partner;
+  const MirrorPairing mirror = problem_mirror_pairing(problem, model);
+  spec.mirror = mirror.partner;
+  spec.mirror_sign = mirror.sign;
   spec.duration = problem.duration;
   spec.control_point_bounds = control_point_bounds(model);
   spec.constraints = std::move(planning);
@@ -267,6 +270,7 @@ Json problem_json(const Problem& p, const Model& model) {
       w["lift_at"] = o.swing_lift_at;
     }
     w["flat"] = {{"start", o.swing_flat_start}, {"end", o.swing_flat_end}, {"band", kFlatBand}};
+    if (o.swing_ground_band > 0.0) w["ground_band"] = o.swing_ground_band;  // for the reader
     j["swing"] = w;
   }
   if (p.clearance) j["clearance"] = *p.clearance;

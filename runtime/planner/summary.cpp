@@ -52,17 +52,18 @@ std::string dense_line(const PlanResult& r, double duration) {
          " (t = " + format("%.4g", it.at * duration) + " s)";
 }
 
-/// The joint pairs of a mirrored or periodic step, on one line.
-std::string mirror_line(const Problem& problem, const TrajectoryDocument& doc) {
+/// The joint pairs of a mirrored or periodic step, on one line; "(-)" marks a pair whose values
+/// change sign in the mirror image (roll and yaw joints).
+std::string mirror_line(const TrajectoryDocument& doc, const MirrorPairing& p) {
   const std::vector<std::string>& joints = doc.model.joints;
-  const MirrorPairing p = pair_mirror_joints(joints, problem.mirror);
+  if (p.partner.size() != joints.size() || p.sign.size() != joints.size()) return "";
   std::string line, itself;
   for (size_t i = 0; i < joints.size(); ++i) {
     const size_t j = static_cast<size_t>(p.partner[i]);
-    if (j == i) itself += (itself.empty() ? "" : ", ") + joints[i];
+    if (j == i) itself += (itself.empty() ? "" : ", ") + joints[i] + (p.sign[i] < 0 ? " (-)" : "");
     if (j <= i) continue;
     line += (line.empty() ? "" : ", ") + joints[i] + " <-> " + joints[j] +
-            (p.how[i] == "map" ? " (map)" : "");
+            (p.sign[i] < 0 ? " (-)" : "") + (p.how[i] == "map" ? " (map)" : "");
   }
   if (!itself.empty()) line += (line.empty() ? "" : "; ") + std::string("itself: ") + itself;
   return line;
@@ -114,7 +115,7 @@ std::string plan_summary(const Problem& problem, const PlanResult& r) {
     return out.str();
   }
   if (problem.cyclic != CyclicMode::None)
-    out << "  mirror      " << mirror_line(problem, *r.document) << "\n";
+    out << "  mirror      " << mirror_line(*r.document, r.boundary.mirror) << "\n";
   const Trajectory& t = r.document->trajectory;
   out << "  duration    " << format("%.6f", t.duration()) << " s\n";
   out << "  cost        " << format("%.6g", r.solve.cost)

@@ -70,6 +70,11 @@ struct SolverSettings {
   double stall_hover = 1e-6;
 };
 
+/// walk: several steps, alternating the stance sole (runtime/planner/walk.hpp).
+struct WalkSettings {
+  int steps = 1;  // walk.steps: the first on model.root, then on model.tip, and so on
+};
+
 struct Problem {
   std::string source;    // the problem file, for messages
   ModelReference model;  // urdf resolved relative to the problem file
@@ -106,6 +111,7 @@ struct Problem {
   /// mirror_tolerance: how far (metres, radians) the chain may be from an exact mirror image of
   /// itself for a mirrored or periodic step's end pose to follow from its start pose.
   std::pair<double, double> mirror_tolerance{1e-3, 1e-3};
+  std::optional<WalkSettings> walk;
 };
 
 /// The kernels a solve of PROBLEM calls beyond the values, Jacobian and interval ones: the Taylor

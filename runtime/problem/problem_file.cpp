@@ -637,16 +637,35 @@ void parse_mirror(const Reader& r, const Value& v, Problem& p) {
   }
 }
 
+// walk: {steps: N}. The steps alternate a mirrored rest-to-rest step and its mirror image
+// (runtime/planner/walk.hpp), so the file must say so: cyclic mirror, boundary.rest, both soles.
+void parse_walk(const Reader& r, const Value& v, Problem& p) {
+  const Block b(r, v, {"steps"});
+  WalkSettings w;
+  if (const Value* n = b.find("steps")) w.steps = r.integer(*n, 1, 64);
+  if (p.rest_order == 0)
+    r.fail(v, "boundary.rest: true for a walk", "a walk without it",
+           "every step of a walk starts and ends at rest, where the stance changes feet");
+  if (p.cyclic != CyclicMode::Mirror)
+    r.fail(v, "trajectory.cyclic: mirror for a walk", cyclic_name(p.cyclic),
+           "each step ends in the mirror image of its start, where the next step, on the other "
+           "sole, begins");
+  if (p.swing_sole.empty() || p.sole.empty())
+    r.fail(v, "contact.sole and swing.sole for a walk", "a walk without them",
+           "each foot is the stance sole of every other step");
+  p.walk = w;
+}
+
 }  // namespace
 
 Problem parse_problem(const YAML::Node& doc, const std::string& source,
                       const std::string& base_dir) {
   const Reader r(source);
-  const Block top(
-      r, Value{doc, doc.Mark(), kDocument},
-      {"model", "frames", "trajectory", "boundary", "duration", "limits", "zmp", "contact", "swing",
-       "clearance", "cost", "discretisation", "solver", "seed", "mirror", "mirror_tolerance"},
-      "a mapping (the problem's keys)");
+  const Block top(r, Value{doc, doc.Mark(), kDocument},
+                  {"model", "frames", "trajectory", "boundary", "duration", "limits", "zmp",
+                   "contact", "swing", "clearance", "cost", "discretisation", "solver", "seed",
+                   "mirror", "mirror_tolerance", "walk"},
+                  "a mapping (the problem's keys)");
   Problem p;
   p.source = source;
   p.model = parse_model(r, top.require("model", "a mapping with urdf, root and tip"), base_dir);
@@ -675,6 +694,7 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   if (const Value* v = top.find("mirror_tolerance"))
     p.mirror_tolerance = r.range(*v, "[metres, radians], both >= 0",
                                  [](double m, double a) { return m >= 0.0 && a >= 0.0; });
+  if (const Value* v = top.find("walk")) parse_walk(r, *v, p);
   return p;
 }
 

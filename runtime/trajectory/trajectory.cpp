@@ -111,8 +111,13 @@ int CyclicMap::minimum_control_points(CyclicMode mode, int rest_order) {
 }
 
 CyclicMap::CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_points,
-                     int rest_order)
-    : mode_(mode), mirror_(std::move(mirror)), n_(num_control_points), rest_(rest_order) {
+                     int rest_order, std::vector<int> sign)
+    : mode_(mode),
+      mirror_(std::move(mirror)),
+      sign_(std::move(sign)),
+      n_(num_control_points),
+      rest_(rest_order) {
+  if (sign_.empty()) sign_.assign(mirror_.size(), 1);
   if (rest_ < 0 || rest_ > 2)
     throw std::invalid_argument("cyclic map: the rest order must be 0, 1 or 2, got " +
                                 std::to_string(rest_));
@@ -127,6 +132,9 @@ CyclicMap::CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_p
     if (k < 0 || k >= nj || mirror_[static_cast<std::size_t>(k)] != i) {
       throw std::invalid_argument("cyclic map: the mirror is not an involution of the joints");
     }
+    const int s = sign_.size() == mirror_.size() ? sign_[static_cast<std::size_t>(i)] : 0;
+    if ((s != 1 && s != -1) || sign_[static_cast<std::size_t>(k)] != s)
+      throw std::invalid_argument("cyclic map: the signs must be +1 or -1, the same for a pair");
   }
   // Which control points each condition fixes: [1, r] from the start, [end_first, n-1] (or
   // [end_first, n-2] under None, whose last point stays free) from the end.
@@ -148,6 +156,7 @@ CyclicMap::CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_p
   terms_.assign(static_cast<std::size_t>(nj * n_), {});
   for (int i = 0; i < nj; ++i) {
     const int m = mirror_[static_cast<std::size_t>(i)];
+    const double s = sign_[static_cast<std::size_t>(i)];
     for (int j = 0; j < n_; ++j) {
       std::vector<Term>& t = terms_[static_cast<std::size_t>(i * n_ + j)];
       if (!fixed(j)) {
@@ -157,9 +166,9 @@ CyclicMap::CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_p
       } else if (!cyclic) {
         t = {{param(i, n_ - 1), 1.0}};
       } else if (j == n_ - 1 || rest_ > 0) {
-        t = {{param(m, 0), 1.0}};
-      } else {  // Periodic, j = n - 2: P[n-1] - P[n-2] = P[m][1] - P[m][0]
-        t = {{param(m, 0), 2.0}, {param(m, 1), -1.0}};
+        t = {{param(m, 0), s}};
+      } else {  // Periodic, j = n - 2: P[n-1] - P[n-2] = s (P[m][1] - P[m][0])
+        t = {{param(m, 0), 2.0 * s}, {param(m, 1), -s}};
       }
     }
   }
@@ -221,7 +230,8 @@ double CyclicMap::cyclic_residual(const Trajectory& trajectory) const {
   double worst = 0.0;
   for (int i = 0; i < num_joints(); ++i) {
     const double last = trajectory.control_points(i)[static_cast<std::size_t>(n_ - 1)];
-    const double first = trajectory.control_points(mirror_[static_cast<std::size_t>(i)])[0];
+    const double first = sign_[static_cast<std::size_t>(i)] *
+                         trajectory.control_points(mirror_[static_cast<std::size_t>(i)])[0];
     worst = std::fmax(worst, std::fabs(last - first));
   }
   return worst;

@@ -83,11 +83,12 @@ const char* cyclic_name(CyclicMode mode);
 /// linear combination of parameters (Term), exact by construction. With n control points
 /// P[i][0..n-1], degree p, N = n - p uniform knot spans (q'(0) = p N (P1 - P0), q'(1) =
 /// p N (P[n-1] - P[n-2]); q''(0) = 0 given q'(0) = 0 iff P2 = P1, likewise at the end):
-///   Mirror    P[i][n-1] = P[m(i)][0]                        (free: P0 .. P[n-2])
-///   Periodic  P[i][n-1] = P[m(i)][0], P[i][n-2] = 2 P[m(i)][0] - P[m(i)][1]
-///             (so P[i][n-1] - P[i][n-2] = P[m(i)][1] - P[m(i)][0])  (free: P0 .. P[n-3])
+/// and s(i) = +1 or -1 the sign joint i takes in the mirrored posture (frontend/mirror_signs.hpp):
+///   Mirror    P[i][n-1] = s(i) P[m(i)][0]                        (free: P0 .. P[n-2])
+///   Periodic  P[i][n-1] = s(i) P[m(i)][0], P[i][n-2] = s(i) (2 P[m(i)][0] - P[m(i)][1])
+///             (so P[i][n-1] - P[i][n-2] = s(i) (P[m(i)][1] - P[m(i)][0]))  (free: P0 .. P[n-3])
 ///   rest order r (1: q' = 0 at both ends, 2: also q'' = 0): P[i][1..r] = P[i][0] and, at the end,
-///     cyclic  P[i][n-1-r .. n-1] = P[m(i)][0] (the periodic velocity condition then holds too),
+///     cyclic  P[i][n-1-r .. n-1] = s(i) P[m(i)][0] (the periodic velocity condition then holds),
 ///     None    P[i][n-1-r .. n-2] = P[i][n-1].
 /// Under None without rest every control point is free.
 class CyclicMap {
@@ -98,10 +99,13 @@ class CyclicMap {
     double weight = 1.0;
   };
 
-  /// mirror[i] is joint i's partner (an involution: mirror[mirror[i]] == i); ignored for None.
-  /// rest_order is 0, 1 or 2. Throws std::invalid_argument when the mirror is not a permutation
-  /// of 0..nj-1 that is its own inverse, or num_control_points < minimum_control_points.
-  CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_points, int rest_order = 0);
+  /// mirror[i] is joint i's partner (an involution: mirror[mirror[i]] == i) and sign[i] its sign
+  /// (+1 or -1, the same for both of a pair; empty: all +1); both ignored for None. rest_order is
+  /// 0, 1 or 2. Throws std::invalid_argument when the mirror is not a permutation of 0..nj-1
+  /// that is its own inverse, the signs do not fit it, or num_control_points <
+  /// minimum_control_points.
+  CyclicMap(CyclicMode mode, std::vector<int> mirror, int num_control_points, int rest_order = 0,
+            std::vector<int> sign = {});
 
   /// The fewest control points the conditions allow: 2 for Mirror and None without rest (the
   /// spline itself needs degree + 1); otherwise the points tied to the start posture (1 + r),
@@ -114,6 +118,7 @@ class CyclicMap {
   int num_joints() const { return static_cast<int>(mirror_.size()); }
   int num_control_points() const { return n_; }
   const std::vector<int>& mirror() const { return mirror_; }
+  const std::vector<int>& sign() const { return sign_; }
   /// Free control points per joint (the same for every joint): n - 1 for Mirror, n for None.
   int num_free() const { return static_cast<int>(free_j_.size()); }
   /// 1 + num_joints * num_free: 19 for the HOAP-3 sagittal chain, degree 3, 4 control points.
@@ -135,7 +140,7 @@ class CyclicMap {
   std::vector<std::vector<double>> control_points(const std::vector<double>& x) const;
   /// The parameters of a trajectory (its fixed control points are ignored; see cyclic_residual).
   std::vector<double> to_parameters(const Trajectory& trajectory) const;
-  /// max_i |P[i][n-1] - P[mirror(i)][0]| (0 for None): how far a trajectory's positions are from
+  /// max_i |P[i][n-1] - s(i) P[mirror(i)][0]| (0 for None): how far a trajectory's positions are from
   /// cyclic (planner/continuity.hpp checks every condition).
   double cyclic_residual(const Trajectory& trajectory) const;
 
@@ -147,6 +152,7 @@ class CyclicMap {
  private:
   CyclicMode mode_;
   std::vector<int> mirror_;
+  std::vector<int> sign_;
   int n_;
   int rest_;
   std::vector<int> free_j_;               // the free control point indices of a joint

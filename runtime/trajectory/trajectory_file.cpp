@@ -307,7 +307,7 @@ TrajectoryDocument parse_trajectory(const Json& doc, const std::string& source) 
   return TrajectoryDocument{std::move(model), std::move(trajectory), doc};
 }
 
-TrajectoryDocument read_trajectory_file(const std::string& path) {
+Json read_json_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw UserError(describe(path, "(file)", "a readable trajectory file",
@@ -315,13 +315,15 @@ TrajectoryDocument read_trajectory_file(const std::string& path) {
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
-  Json doc;
   try {
-    doc = Json::parse(buffer.str());
+    return Json::parse(buffer.str());
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw UserError(describe(path, "(document)", "valid JSON", e.what()));
   }
-  return parse_trajectory(doc, path);
+}
+
+TrajectoryDocument read_trajectory_file(const std::string& path) {
+  return parse_trajectory(read_json_file(path), path);
 }
 
 Json to_json(const TrajectoryDocument& doc) {

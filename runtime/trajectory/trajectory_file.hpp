@@ -74,6 +74,10 @@ TrajectoryDocument parse_trajectory(const nlohmann::ordered_json& doc, const std
 /// Read and validate a trajectory file. Throws UserError (naming the file and key).
 TrajectoryDocument read_trajectory_file(const std::string& path);
 
+/// The JSON document in the file at PATH (a trajectory or a walk). Throws UserError naming PATH
+/// when it cannot be read or is not JSON.
+nlohmann::ordered_json read_json_file(const std::string& path);
+
 /// The JSON document for a trajectory (known keys first, then the extra keys in their order).
 /// Throws std::invalid_argument when model.joints does not match the trajectory's joint count.
 nlohmann::ordered_json to_json(const TrajectoryDocument& doc);

@@ -57,3 +57,40 @@ target_compile_definitions(test_physical_step PRIVATE
   SAFEMOTION_PHYSICAL_STEP="${CMAKE_CURRENT_BINARY_DIR}/physical_step.json")
 gtest_discover_tests(test_physical_step TEST_PREFIX "physical_step." DISCOVERY_MODE PRE_TEST
                      PROPERTIES FIXTURES_REQUIRED physical_step)
+
+# The 3-D mirror: a periodic step on the 12-joint legs, planned by safeplan, its end pose and the
+# foot's rate of change there checked against the mirror image of the start by KDL and MPFR.
+add_test(NAME periodic_mirror.plan
+         COMMAND safeplan plan ${PROJECT_SOURCE_DIR}/tests/data/step3d_periodic.yaml
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/periodic_mirror.json)
+set_tests_properties(periodic_mirror.plan PROPERTIES FIXTURES_SETUP periodic_mirror)
+add_executable(test_periodic_mirror test_periodic_mirror.cpp)
+add_dependencies(test_periodic_mirror rerooted_models)
+target_link_libraries(test_periodic_mirror PRIVATE safemotion_kdl_oracle safemotion_interval
+                                                   nlohmann_json::nlohmann_json GTest::gtest_main
+                                                   ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_compile_definitions(test_periodic_mirror PRIVATE
+  SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
+  SAFEMOTION_PERIODIC_STEP="${CMAKE_CURRENT_BINARY_DIR}/periodic_mirror.json")
+gtest_discover_tests(test_periodic_mirror TEST_PREFIX "periodic_mirror." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES FIXTURES_REQUIRED periodic_mirror)
+
+# The shipped walk: planned by safeplan, every step and every exchange of feet checked by KDL
+# (on the URDF re-rooted at each stance sole), MPFR and urdfdom alone.
+get_directory_property(hoap3_from_r_sole DIRECTORY ${PROJECT_SOURCE_DIR}/tests/tools
+                       DEFINITION hoap3_rerooted_r)
+add_test(NAME walk_oracle.plan
+         COMMAND safeplan plan ${PROJECT_SOURCE_DIR}/models/hoap3/walk.yaml
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/walk.json)
+set_tests_properties(walk_oracle.plan PROPERTIES FIXTURES_SETUP walk_oracle TIMEOUT 600)
+add_executable(test_walk_oracle test_walk_oracle.cpp)
+add_dependencies(test_walk_oracle rerooted_models)
+target_link_libraries(test_walk_oracle PRIVATE safemotion_kdl_oracle safemotion_interval
+                                               nlohmann_json::nlohmann_json GTest::gtest_main
+                                               ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_compile_definitions(test_walk_oracle PRIVATE
+  SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
+  SAFEMOTION_HOAP3_FROM_R_SOLE="${hoap3_from_r_sole}"
+  SAFEMOTION_WALK="${CMAKE_CURRENT_BINARY_DIR}/walk.json")
+gtest_discover_tests(test_walk_oracle TEST_PREFIX "walk_oracle." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES FIXTURES_REQUIRED walk_oracle)

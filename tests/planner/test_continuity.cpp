@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "frontend/chain_builder.hpp"
 #include "frontend/errors.hpp"
+#include "frontend/mirror_signs.hpp"
+#include "frontend/urdf_loader.hpp"
 #include "runtime/planner/continuity.hpp"
 
 namespace safemotion::planner {
@@ -19,6 +22,21 @@ using Json = nlohmann::ordered_json;
 
 const std::vector<std::string> kJoints = {"l_ankle_pitch", "l_knee", "l_hip_pitch",
                                           "r_hip_pitch",   "r_knee", "r_ankle_pitch"};
+
+Model hoap3(bool sagittal) {
+  ChainOptions options;
+  options.root = "l_sole";
+  options.tip = "r_sole";
+  options.sagittal = sagittal;
+  return build_chain(load_urdf(std::string(SAFEMOTION_SOURCE_DIR) + "/models/hoap3/hoap3.urdf"),
+                     options);
+}
+
+/// The HOAP-3's sagittal chain, whose joints kJoints names.
+const Model& sagittal() {
+  static const Model m = hoap3(true);
+  return m;
+}
 
 TrajectoryDocument document(const CyclicMap& map, std::mt19937& rng, const Json& problem) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -30,6 +48,53 @@ TrajectoryDocument document(const CyclicMap& map, std::mt19937& rng, const Json&
   Json extra = Json::object();
   extra["problem"] = problem;
   return {model, map.to_trajectory(BSpline(3, map.num_control_points()), x), extra};
+}
+
+TEST(Continuity, TheSagittalChainIsTheTestsJoints) {
+  std::vector<std::string> names;
+  for (const ChainJoint& j : sagittal().joints) names.push_back(j.name);
+  EXPECT_EQ(names, kJoints);
+}
+
+// On the 12-joint legs the mirrored posture turns the roll and yaw joints the other way: a
+// periodic spline built with the chain's signs passes, the same spline read without them (a
+// plain swap of left and right values) fails.
+TEST(Continuity, TheThreeDimensionalMirrorFlipsRollAndYaw) {
+  const Model legs = hoap3(false);
+  std::vector<std::string> names;
+  for (const ChainJoint& j : legs.joints) names.push_back(j.name);
+  const std::vector<int> m = mirror_permutation(names), sign = mirror_signs(legs, m);
+  for (size_t i = 0; i < names.size(); ++i) {
+    const bool flips =
+        names[i].find("roll") != std::string::npos || names[i].find("yaw") != std::string::npos;
+    EXPECT_EQ(sign[i], flips ? -1 : 1) << names[i];
+  }
+  const MirrorDeviation d = mirror_deviation(legs, m, sign);
+  EXPECT_LE(d.position, 1e-12);
+  EXPECT_LE(d.rotation, 1e-12);
+  EXPECT_GT(mirror_deviation(legs, m, std::vector<int>(m.size(), 1)).position, 1e-3);
+
+  std::mt19937 rng(7650);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  const CyclicMap map(CyclicMode::Periodic, m, 6, 0, sign);
+  std::vector<double> x(static_cast<size_t>(map.num_parameters()));
+  for (double& v : x) v = u(rng);
+  x[CyclicMap::kDurationIndex] = 0.4;
+  ModelReference ref;
+  ref.joints = names;
+  TrajectoryDocument doc{ref, map.to_trajectory(BSpline(3, 6), x),
+                         Json{{"problem", {{"cyclic", "periodic"}}}}};
+  Json report;
+  std::vector<std::string> problems;
+  EXPECT_TRUE(check_continuity(doc, legs, "legs.json", nullptr, report, problems)) << report.dump();
+  EXPECT_LE(report["residuals"]["velocity"].get<double>(), 1e-12);
+
+  const CyclicMap plain(CyclicMode::Periodic, m, 6);
+  doc.trajectory = plain.to_trajectory(BSpline(3, 6), x);
+  problems.clear();
+  EXPECT_FALSE(check_continuity(doc, legs, "legs.json", nullptr, report, problems));
+  ASSERT_FALSE(problems.empty());
+  EXPECT_GT(report["residuals"]["position"].get<double>(), 1e-3);
 }
 
 TEST(Continuity, EndDerivativesMatchTheSpline) {
@@ -59,7 +124,8 @@ TEST(Continuity, WhatTheMapFixesPasses) {
   const TrajectoryDocument a = document(CyclicMap(CyclicMode::Periodic, m, 6), rng, periodic);
   Json report;
   std::vector<std::string> problems;
-  EXPECT_TRUE(check_continuity(a, "a.json", nullptr, report, problems)) << report.dump();
+  EXPECT_TRUE(check_continuity(a, sagittal(), "a.json", nullptr, report, problems))
+      << report.dump();
   EXPECT_TRUE(problems.empty());
   EXPECT_EQ(report["residuals"]["position"].get<double>(), 0.0);
   EXPECT_LE(report["residuals"]["velocity"].get<double>(), 1e-13);
@@ -68,7 +134,8 @@ TEST(Continuity, WhatTheMapFixesPasses) {
 
   const Json rest = {{"cyclic", "periodic"}, {"rest", true}, {"rest_acceleration", true}};
   const TrajectoryDocument b = document(CyclicMap(CyclicMode::Periodic, m, 8, 2), rng, rest);
-  EXPECT_TRUE(check_continuity(b, "b.json", nullptr, report, problems)) << report.dump();
+  EXPECT_TRUE(check_continuity(b, sagittal(), "b.json", nullptr, report, problems))
+      << report.dump();
   EXPECT_EQ(report["stated"], rest);
   EXPECT_EQ(report["residuals"]["rest_velocity"].get<double>(), 0.0);
   EXPECT_EQ(report["residuals"]["rest_acceleration"].get<double>(), 0.0);
@@ -88,7 +155,8 @@ TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
     TrajectoryDocument d = document(mirror, rng, claim);
     Json report;
     std::vector<std::string> problems;
-    EXPECT_FALSE(check_continuity(d, "d.json", nullptr, report, problems)) << claim.dump();
+    EXPECT_FALSE(check_continuity(d, sagittal(), "d.json", nullptr, report, problems))
+        << claim.dump();
     ASSERT_FALSE(problems.empty()) << claim.dump();
     EXPECT_NE(problems.back().find("continuity: the problem block states"), std::string::npos)
         << problems.back();
@@ -101,12 +169,12 @@ TEST(Continuity, AClaimTheControlPointsDoNotMeetFails) {
   d.trajectory = Trajectory(d.trajectory.basis(), d.trajectory.duration(), p);
   Json report;
   std::vector<std::string> problems;
-  EXPECT_FALSE(check_continuity(d, "d.json", nullptr, report, problems));
+  EXPECT_FALSE(check_continuity(d, sagittal(), "d.json", nullptr, report, problems));
   EXPECT_NEAR(report["residuals"]["position"].get<double>(), 1e-6, 1e-12);
   // Stated as none, nothing is required.
   d.extra["problem"]["cyclic"] = "none";
   problems.clear();
-  EXPECT_TRUE(check_continuity(d, "d.json", nullptr, report, problems));
+  EXPECT_TRUE(check_continuity(d, sagittal(), "d.json", nullptr, report, problems));
   EXPECT_EQ(report["required"], Json::array());
 }
 
@@ -120,9 +188,10 @@ TEST(Continuity, ATrustedProblemFileAddsItsConditions) {
   trusted.cyclic = CyclicMode::Periodic;
   Json report;
   std::vector<std::string> problems;
-  EXPECT_TRUE(check_continuity(d, "d.json", &trusted, report, problems)) << report.dump();
+  EXPECT_TRUE(check_continuity(d, sagittal(), "d.json", &trusted, report, problems))
+      << report.dump();
   trusted.rest_order = 1;
-  EXPECT_FALSE(check_continuity(d, "d.json", &trusted, report, problems));
+  EXPECT_FALSE(check_continuity(d, sagittal(), "d.json", &trusted, report, problems));
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].rfind("continuity: step.yaml states rest but max |q'(0)|", 0), 0u)
       << problems[0];
@@ -139,7 +208,7 @@ TEST(Continuity, MalformedKeysAreUserErrors) {
        {Json{{"cyclic", "cyclic"}}, Json{{"rest", "yes"}}, Json{{"rest_acceleration", 1}}}) {
     const TrajectoryDocument d = document(map, rng, bad);
     try {
-      check_continuity(d, "bad.json", nullptr, report, problems);
+      check_continuity(d, sagittal(), "bad.json", nullptr, report, problems);
       ADD_FAILURE() << bad.dump() << " was accepted";
     } catch (const UserError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("bad.json: problem.", 0), 0u) << e.what();

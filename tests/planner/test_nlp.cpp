@@ -409,8 +409,9 @@ TEST(Nlp, KeptEndEqualitiesWouldBeRankDeficient) {
 
 TEST(Boundary, ChainIsMirrorSymmetric) {
   auto b = build(step_problem(MethodKind::Classical, CostKind::Time));
-  const MirrorDeviation d = mirror_deviation(b->model, *b->mk.kernels,
-                                             problem_mirror_pairing(b->problem, b->model).partner);
+  const MirrorPairing m = problem_mirror_pairing(b->problem, b->model);
+  EXPECT_EQ(m.sign, std::vector<int>(m.partner.size(), 1));  // pitch joints keep their sense
+  const MirrorDeviation d = mirror_deviation(b->model, m.partner, m.sign);
   EXPECT_LT(d.position, 1e-12);
   EXPECT_LT(d.rotation, 1e-12);
   EXPECT_TRUE(b->boundary.planar);

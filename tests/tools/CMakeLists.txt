@@ -21,7 +21,9 @@ reroot_model(tree_from_a ${tree_urdf} foot_a reroot_tree_from_foot_a.urdf)
 reroot_model(tree_from_b ${tree_urdf} foot_b reroot_tree_from_foot_b.urdf)
 set(hoap3_urdf ${PROJECT_SOURCE_DIR}/models/hoap3/hoap3.urdf)
 reroot_model(hoap3_rerooted ${hoap3_urdf} l_sole hoap3_from_l_sole.urdf)
-add_custom_target(rerooted_models ALL DEPENDS ${tree_from_a} ${tree_from_b} ${hoap3_rerooted})
+reroot_model(hoap3_rerooted_r ${hoap3_urdf} r_sole hoap3_from_r_sole.urdf)
+add_custom_target(rerooted_models ALL DEPENDS ${tree_from_a} ${tree_from_b} ${hoap3_rerooted}
+                                              ${hoap3_rerooted_r})
 
 add_executable(test_reroot ../correctness/test_reroot.cpp)
 add_dependencies(test_reroot rerooted_models)

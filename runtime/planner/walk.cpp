@@ -1,0 +1,260 @@
+#include "runtime/planner/walk.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "frontend/chain_pose.hpp"
+#include "frontend/errors.hpp"
+#include "runtime/planner/continuity.hpp"
+#include "runtime/planner/setup.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
+
+namespace safemotion::planner {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// The pose seen from the other side: y, roll and yaw negated (the reflection y -> -y).
+PoseTarget mirrored(const PoseTarget& t) {
+  PoseTarget m = t;
+  for (std::optional<double>* v : {&m.y, &m.roll, &m.yaw})
+    if (*v) **v = -**v;
+  return m;
+}
+
+/// Joint name -> q or q-dot at the start (AT_END false) or the end of STEP.
+std::map<std::string, double> end_state(const TrajectoryDocument& step, int order, bool at_end) {
+  const Trajectory& t = step.trajectory;
+  const int n = t.basis().num_control_points();
+  std::map<std::string, double> out;
+  for (int i = 0; i < t.num_joints(); ++i)
+    out[step.model.joints[static_cast<size_t>(i)]] =
+        order == 0 ? t.control_points(i)[static_cast<size_t>(at_end ? n - 1 : 0)]
+                   : end_derivative(t, i, 1, at_end) / t.duration();
+  return out;
+}
+
+/// max over the joints of |A - B|, infinity when they name different joints.
+double jump(const std::map<std::string, double>& a, const std::map<std::string, double>& b) {
+  if (a.size() != b.size()) return std::numeric_limits<double>::infinity();
+  double worst = 0.0;
+  for (const auto& [name, value] : a) {
+    const auto it = b.find(name);
+    if (it == b.end()) return std::numeric_limits<double>::infinity();
+    worst = std::fmax(worst, std::fabs(value - it->second));
+  }
+  return worst;
+}
+
+Json placement_json(const std::string& stance, const Transform<double>& t) {
+  const Mat3<double>& r = t.rot;
+  const double roll = std::atan2(r(2, 1), r(2, 2));
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  return {{"stance", stance}, {"xyz", {t.pos[0], t.pos[1], t.pos[2]}}, {"rpy", {roll, pitch, yaw}}};
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+std::vector<double> last_posture(const Trajectory& t) {
+  const int n = t.basis().num_control_points();
+  std::vector<double> q;
+  for (int i = 0; i < t.num_joints(); ++i)
+    q.push_back(t.control_points(i)[static_cast<size_t>(n - 1)]);
+  return q;
+}
+
+/// POLYGON (convex, either orientation) with every edge moved inwards by D: each corner where its
+/// two edges' offset lines meet.
+std::vector<std::pair<double, double>> shrunk(const std::vector<std::pair<double, double>>& poly,
+                                              double d) {
+  const size_t n = poly.size();
+  double area = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const auto [x0, y0] = poly[i];
+    const auto [x1, y1] = poly[(i + 1) % n];
+    area += x0 * y1 - x1 * y0;
+  }
+  const double inward = area > 0.0 ? 1.0 : -1.0;  // counter-clockwise: the left normal
+  struct Line {
+    double nx, ny, c;  // nx x + ny y = c, (nx, ny) the unit inward normal
+  };
+  std::vector<Line> lines;
+  for (size_t i = 0; i < n; ++i) {
+    const auto [x0, y0] = poly[i];
+    const auto [x1, y1] = poly[(i + 1) % n];
+    const double len = std::hypot(x1 - x0, y1 - y0);
+    const double nx = -inward * (y1 - y0) / len, ny = inward * (x1 - x0) / len;
+    lines.push_back({nx, ny, nx * x0 + ny * y0 + d});
+  }
+  std::vector<std::pair<double, double>> out;
+  for (size_t i = 0; i < n; ++i) {
+    const Line& a = lines[(i + n - 1) % n];
+    const Line& b = lines[i];
+    const double det = a.nx * b.ny - a.ny * b.nx;
+    out.emplace_back((a.c * b.ny - a.ny * b.c) / det, (a.nx * b.c - a.c * b.nx) / det);
+  }
+  return out;
+}
+
+/// STEP with headroom for its mirror image: every effort limit of MODEL kHeadroomEffort lower,
+/// the stance sole kHeadroomSole smaller on every side.
+Problem with_headroom(const Problem& step, const Model& model) {
+  Problem p = step;
+  const Model limited = apply_limit_overrides(model, step.limits, step.source);
+  for (const ChainJoint& j : limited.joints)
+    if (j.limits.effort > 0.0) p.limits[j.name].effort = j.limits.effort * (1.0 - kHeadroomEffort);
+  if (!p.sole.empty()) p.sole = shrunk(p.sole, kHeadroomSole);
+  return p;
+}
+
+}  // namespace
+
+Problem walk_step_problem(const Problem& walk, int k) {
+  Problem p = walk;
+  if (k % 2 == 0) return p;
+  std::swap(p.model.root, p.model.tip);
+  std::swap(p.sole, p.swing_sole);
+  p.start = mirrored(p.start);
+  p.end = mirrored(p.end);
+  if (p.zmp_y) p.zmp_y = std::make_pair(-p.zmp_y->second, -p.zmp_y->first);
+  return p;
+}
+
+Trajectory mirrored_step(const Trajectory& step, const Model& from, const MirrorPairing& pairing,
+                         const Model& to, const std::string& source) {
+  std::map<std::string, int> index;
+  for (int i = 0; i < from.nq(); ++i) index[from.joints[static_cast<size_t>(i)].name] = i;
+  std::vector<std::vector<double>> points;
+  for (const ChainJoint& j : to.joints) {
+    const auto it = index.find(j.name);
+    if (it == index.end())
+      throw UserError(describe(source, "model", "the same joints on both soles' chains",
+                               "joint " + j.name + " only on the chain from " + to.options.root));
+    const size_t i = static_cast<size_t>(it->second);
+    std::vector<double> p = step.control_points(pairing.partner[i]);
+    for (double& v : p) v *= pairing.sign[i];
+    points.push_back(std::move(p));
+  }
+  return Trajectory(step.basis(), step.duration(), std::move(points));
+}
+
+Json walk_continuity(const std::vector<TrajectoryDocument>& steps,
+                     std::vector<std::string>& problems) {
+  Json list = Json::array();
+  bool ok = true;
+  for (size_t k = 0; k + 1 < steps.size(); ++k) {
+    const double dq = jump(end_state(steps[k], 0, true), end_state(steps[k + 1], 0, false));
+    const double dv = jump(end_state(steps[k], 1, true), end_state(steps[k + 1], 1, false));
+    const bool held = dq <= kContinuityTolerance && dv <= kContinuityTolerance;  // NaN fails
+    if (!held) {
+      ok = false;
+      problems.push_back("continuity between steps " + std::to_string(k + 1) + " and " +
+                         std::to_string(k + 2) + ": joint positions jump by " + number(dq) +
+                         " rad, velocities by " + number(dv) + " rad/s (tolerance " +
+                         number(kContinuityTolerance) + ")");
+    }
+    list.push_back({{"after_step", k + 1}, {"position", dq}, {"velocity", dv}, {"ok", held}});
+  }
+  return {{"tolerance", kContinuityTolerance}, {"transitions", list}, {"ok", ok}};
+}
+
+WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const PlanOptions& options) {
+  WalkResult w;
+  const int steps = walk.walk.value_or(WalkSettings{}).steps;
+  w.problems = {walk_step_problem(walk, 0), walk_step_problem(walk, 1)};
+  if (steps == 1) w.problems.pop_back();
+  // Solve the step on the first sole and certify its mirror image on the other. A robot that is
+  // not its own mirror image (the HOAP-3's chest is 0.9 mm off centre) can fail there; the step
+  // is then solved again from where the first solve ended with headroom for the image, and both
+  // are certified with the real limits.
+  w.results.resize(w.problems.size());
+  const ModelWithKernels& first = kernels(w.problems[0]);
+  PlanOptions attempt = options;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Problem solve = pass == 0 ? w.problems[0] : with_headroom(w.problems[0], first.model);
+    PlanResult r = plan(solve, first, attempt);
+    if (!r.document) {
+      w.results = {r};
+      w.exit_code = r.exit_code;
+      w.message = "step 1" + std::string(pass == 0 ? "" : " (with headroom for its image)") + ": " +
+                  r.message;
+      return w;
+    }
+    attempt.initial = r.document->trajectory;
+    if (pass == 1) {  // certified with the real limits; the solve's account kept
+      Json solver = r.document->extra["solver"];
+      solver["headroom"] = {{"effort", kHeadroomEffort}, {"sole", kHeadroomSole}};
+      PlanResult real =
+          certify_given(w.problems[0], first, r.document->trajectory, solver, options);
+      real.solve = r.solve;
+      real.classical_start = r.classical_start;
+      real.counters = r.counters;
+      real.x0 = r.x0;
+      r = std::move(real);
+    }
+    w.results[0] = std::move(r);
+    if (w.problems.size() == 1) break;
+    const ModelWithKernels& second = kernels(w.problems[1]);
+    const Trajectory image = mirrored_step(w.results[0].document->trajectory, first.model,
+                                           problem_mirror_pairing(w.problems[0], first.model),
+                                           second.model, walk.source);
+    const Json given = {{"status", "given"},
+                        {"given", "the mirror image of step 1 (runtime/planner/walk.hpp)"}};
+    w.results[1] = certify_given(w.problems[1], second, image, given, options);
+    if (w.results[0].certified && w.results[1].certified) break;
+  }
+
+  std::vector<TrajectoryDocument> docs;
+  Json placements = Json::array(), step_docs = Json::array();
+  Transform<double> stance;  // the world pose of the stance sole
+  double duration = 0.0;
+  bool certified = true;
+  for (int k = 0; k < steps; ++k) {
+    const PlanResult& r = w.results[static_cast<size_t>(k % 2)];
+    const ModelWithKernels& mk = kernels(w.problems[static_cast<size_t>(k % 2)]);
+    certified = certified && r.certified;
+    docs.push_back(*r.document);
+    placements.push_back(placement_json(mk.model.options.root, stance));
+    step_docs.push_back(to_json(*r.document));
+    duration += r.document->trajectory.duration();
+    stance = stance * chain_tip_pose(mk.model, last_posture(r.document->trajectory));
+  }
+  std::vector<std::string> problems;
+  const Json continuity = walk_continuity(docs, problems);
+  certified = certified && continuity["ok"].get<bool>();
+  w.certified = certified;
+  w.exit_code = certified ? 0 : 1;
+  std::string why;
+  for (size_t k = 0; k < w.results.size(); ++k)
+    if (!w.results[k].certified)
+      why = "step " + std::to_string(k + 1) + ": " + w.results[k].message;
+  if (why.empty() && !problems.empty()) why = problems.front();
+  w.message = std::to_string(steps) + " steps in " + number(duration) + " s, " +
+              (certified ? "every step certified, continuous" : "NOT certified: " + why);
+  w.document = {{"format", kWalkFormat},
+                {"certified", certified},
+                {"duration", duration},
+                {"problem", {{"source", walk.source}, {"walk", {{"steps", steps}}}}},
+                {"continuity", continuity},
+                {"placements", placements},
+                {"steps", step_docs}};
+  return w;
+}
+
+void write_walk(const std::string& path, const WalkResult& walk) {
+  Json doc = walk.document;
+  for (size_t k = 0; k < doc["steps"].size(); ++k)
+    doc["steps"][k] = to_json(with_urdf_relative_to(path, *walk.results[k % 2].document));
+  write_file_atomically(path, doc.dump(2) + "\n");
+}
+
+}  // namespace safemotion::planner

@@ -1,0 +1,83 @@
+// A walk (docs/DESIGN.md, section 9): `walk: {steps: N}` in a problem file plans N steps, the
+// stance alternating between the chain's root sole (steps 1, 3, ...) and its tip sole (steps
+// 2, 4, ...), into a walk document
+//   {"format": "safemotion-walk/1", "certified", "duration", "problem", "continuity",
+//    "placements": [{"stance", "xyz", "rpy"}, ...], "steps": [TRAJECTORY, ...]}
+// whose every step is a complete trajectory document with its own certificate, its chain rooted
+// at that step's stance sole, and placements[k] the world pose of step k's stance sole (the
+// first one's frame is the world's).
+//
+// How: one solve, not one NLP over the whole walk. The walk's problem is a mirrored step
+// (cyclic: mirror) from rest to rest: it ends in the mirror image of its start posture (left
+// and right joints swapped, roll and yaw turned the other way: frontend/mirror_signs.hpp). The
+// next step, on the other sole, is that step's mirror image, q'_j(t) = s_j q_m(j)(t): it starts
+// exactly where the first ended (the same numbers, the sign flip is exact) and ends where the
+// first began. So the steps alternate between two postures, both at rest, and step k + 2 is step
+// k again, one stride further on. Each mirrored step is certified on its own chain (rooted at the
+// other sole, its own kernels) by the same rows as a plan (certify_given), so an asymmetric robot
+// fails there instead of passing on the other leg's word. An NLP over the whole walk would be N
+// times larger for the same steps; a sequence of solves, each from where the previous one ended,
+// failed on the first exchange of feet (measured on the HOAP-3: the greedy first step ends with
+// the body over its stance foot, from which the next stance foot cannot take the load at rest).
+// The price of rest-to-rest steps: the walk pauses at each support exchange (a quasi-static
+// gait, the support changing feet while the robot stands still on both).
+//
+// At the exchange both soles are on the ground to within kFlatBand (constraints.hpp,
+// ConstraintOptions::swing_ground_band): the mirror lands the new swing sole up to that much
+// below the stance plane where the old one left up to that much above it.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "runtime/planner/plan.hpp"
+
+namespace safemotion::planner {
+
+inline constexpr const char* kWalkFormat = "safemotion-walk/1";
+
+/// The headroom step 1 is solved again with when its mirror image fails on the other sole: every
+/// effort limit this fraction lower, the stance sole this much (metres) smaller on every side.
+/// Planning only: both steps are certified with the real limits and sole.
+inline constexpr double kHeadroomEffort = 0.05, kHeadroomSole = 0.002;
+
+/// Step K's problem (0-based) of the walk WALK: WALK itself for even K; for odd K the stance and
+/// swing swapped (model root and tip, contact.sole and swing.sole) and the pose targets and ZMP
+/// y range mirrored (y, roll and yaw negated).
+Problem walk_step_problem(const Problem& walk, int k);
+
+/// The mirror image of STEP (a trajectory on the chain FROM) on the chain TO, whose joints are
+/// the same URDF joints: joint j of TO follows sign(j) times the partner of j (by PAIRING, over
+/// FROM's joints). Throws UserError naming SOURCE when TO has a joint FROM lacks.
+Trajectory mirrored_step(const Trajectory& step, const Model& from, const MirrorPairing& pairing,
+                         const Model& to, const std::string& source);
+
+/// The kernels for one step's chain (its model block): the caller keeps them, one per chain.
+using StepKernels = std::function<const ModelWithKernels&(const Problem&)>;
+
+struct WalkResult {
+  std::vector<Problem> problems;    // step 1's and step 2's (the others repeat them)
+  std::vector<PlanResult> results;  // the same two: the solve, and its mirror image certified
+  bool certified = false;           // both certified and the walk continuous
+  int exit_code = 1;                // 0 only when certified
+  std::string message;
+  nlohmann::ordered_json document;  // the walk document, when both steps have a document
+};
+
+/// Plans WALK (walk.steps >= 1). Throws UserError as plan().
+WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const PlanOptions& options);
+
+/// The joint positions' and velocities' jumps between consecutive STEPS (by joint name; a joint
+/// missing from either side is a jump of infinity) against kContinuityTolerance:
+/// {"tolerance", "transitions": [{"after_step", "position", "velocity", "ok"}], "ok"}. Appends
+/// one line per failed transition to PROBLEMS.
+nlohmann::ordered_json walk_continuity(const std::vector<TrajectoryDocument>& steps,
+                                       std::vector<std::string>& problems);
+
+/// Writes the walk document atomically to PATH, every step's URDF path relative to PATH's
+/// directory.
+void write_walk(const std::string& path, const WalkResult& walk);
+
+}  // namespace safemotion::planner
