@@ -55,10 +55,13 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 ExperimentTrajectory load_experiment_trajectory(const std::string& file) {
-  TrajectoryDocument doc = read_trajectory_file(file);
   const std::string dir = fs::path(file).parent_path().string();
-  ModelWithKernels mk =
-      load_model_with_kernels(doc.model, dir.empty() ? "." : dir, file, shipped_kernels());
+  return load_experiment_trajectory(read_trajectory_file(file), file, dir.empty() ? "." : dir);
+}
+
+ExperimentTrajectory load_experiment_trajectory(TrajectoryDocument doc, const std::string& file,
+                                                const std::string& base_dir) {
+  ModelWithKernels mk = load_model_with_kernels(doc.model, base_dir, file, shipped_kernels());
   planner::DocumentConstraints c = planner::document_constraints(doc, mk, file);
   std::string method;
   const auto m = doc.extra.find("method");

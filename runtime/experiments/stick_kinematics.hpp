@@ -1,7 +1,7 @@
-// The chain's posture for drawing: every body frame's origin (the joints, in chain order), the
-// tip, each body's centre of mass, in the root (stance sole) frame, by the same joint transforms
-// as the Newton-Euler code (frontend/newton_euler.hpp: joint_motion), so the drawing and the
-// dynamics cannot disagree about the geometry.
+// The chain's posture for drawing: every body frame's pose and origin (the joints, in chain
+// order), the tip, each body's centre of mass, in the root (stance sole) frame, by the same joint
+// transforms as the Newton-Euler code (frontend/newton_euler.hpp: joint_motion), so the drawing and
+// the dynamics cannot disagree about the geometry.
 #pragma once
 
 #include <vector>
@@ -11,13 +11,18 @@
 namespace safemotion::experiments {
 
 struct Posture {
-  std::vector<Vec3<double>> joints;  // origin of body i (i = 1..n): joint i-1's position
-  Transform<double> tip;             // root_T_tip
-  std::vector<Vec3<double>> coms;    // centre of mass of body i (i = 0..n)
+  std::vector<Transform<double>> bodies;  // root_T_body i (i = 0..n; body 0 is the root's)
+  std::vector<Vec3<double>> joints;       // origin of body i (i = 1..n): joint i-1's position
+  Transform<double> tip;                  // root_T_tip
+  std::vector<Vec3<double>> coms;         // centre of mass of body i (i = 0..n)
 };
 
 /// The posture at joint values Q (model.nq() of them).
 Posture posture(const Model& model, const std::vector<double>& q);
+
+/// The heaviest body (the trunk of a leg chain; the first of equals): what the figures draw as
+/// the trunk.
+size_t heaviest_body(const Model& model);
 
 /// A point of the sagittal x-z plane of the root frame.
 struct Point2 {
