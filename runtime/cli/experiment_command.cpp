@@ -32,10 +32,12 @@ Command add_experiment_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("experiment", "the paper's experiments, reproduced");
   cmd->require_subcommand(1);
   const std::vector<Command> experiments = {
-      add_table1_experiment(*cmd), safemotion::experiments::add_zmp_history_experiment(*cmd),
+      add_table1_experiment(*cmd),
+      safemotion::experiments::add_zmp_history_experiment(*cmd),
       safemotion::experiments::add_zmp_enclosure_experiment(*cmd),
       safemotion::experiments::add_stick_experiment(*cmd),
-      safemotion::experiments::add_step_history_experiment(*cmd)};
+      safemotion::experiments::add_step_history_experiment(*cmd),
+      safemotion::experiments::add_view_experiment(*cmd)};
   return {cmd, [experiments] {
             for (const Command& e : experiments)
               if (e.app->parsed()) return e.run();

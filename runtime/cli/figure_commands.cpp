@@ -5,6 +5,7 @@
 
 #include "runtime/experiments/step_history.hpp"
 #include "runtime/experiments/stick_figure.hpp"
+#include "runtime/experiments/view.hpp"
 #include "runtime/experiments/zmp_enclosure.hpp"
 #include "runtime/experiments/zmp_history.hpp"
 #include "runtime/kernels/kernel_set.hpp"
@@ -101,6 +102,32 @@ Command add_stick_experiment(CLI::App& experiment) {
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1000.0));
   return {cmd, [o] { return run_stick(*o, std::cout); }};
+}
+
+Command add_view_experiment(CLI::App& experiment) {
+  auto o = std::make_shared<ViewOptions>();
+  CLI::App* cmd = experiment.add_subcommand(
+      "view",
+      "the motion in 3-D in the browser: one self-contained HTML file (WebGL, no network) with "
+      "the robot's links, the soles, the ZMP path and its certified boxes, a time slider and "
+      "play; drag to orbit, wheel to zoom");
+  cmd->footer(
+      "FILE is a trajectory document or a walk document (\"format\": \"safemotion-walk/1\": "
+      "\"steps\", one trajectory document each, and \"placements\", the world pose of each "
+      "step's root frame; without placements each step starts where the previous one's tip "
+      "ends). The page's URL fragment #t=SECONDS (or #t=PERCENT%), &az=DEG, &el=DEG, &zoom=F "
+      "chooses the instant and the camera. Example:\n"
+      "  safeplan experiment view step.json -o step.html && chromium step.html");
+  cmd->add_option("FILE", o->input, "trajectory or walk document (JSON)")->required();
+  cmd->add_option("-o", o->output, "the page to write (HTML)")->required();
+  cmd->add_option("--samples", o->settings.samples, "instants per step, both ends included")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--box-splits", o->settings.box_splits,
+                  "ZMP boxes: sub-intervals per certificate interval, at least")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 16));
+  return {cmd, [o] { return run_view(*o, std::cout); }};
 }
 
 }  // namespace safemotion::experiments

@@ -1,6 +1,6 @@
 # The paper's figures reproduced (`safeplan experiment zmp-history|zmp-enclosure|stick`) and the
 # physical step's (`step-history`): data files, gnuplot scripts and their PNG/SVG, and an
-# animated SVG of the motions.
+# animated SVG of the motions; and the motion in 3-D in the browser (`view`).
 add_library(safemotion_experiments
   experiment_files.cpp
   table1.cpp
@@ -11,5 +11,20 @@ add_library(safemotion_experiments
   stick_kinematics.cpp
   stick_figure.cpp
   stick_animation.cpp
+  view_input.cpp
+  view_scene.cpp
+  view.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/view_page_text.cpp
 )
 target_link_libraries(safemotion_experiments PUBLIC safemotion_planner)
+
+# The view's page compiled in, again whenever view_page.html changes.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_page_text.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/view_page.html
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/view_page_text.cpp
+          -DHEADER=runtime/experiments/view_page.hpp -DNAMESPACE=safemotion::experiments
+          -DFUNCTION=view_page_template -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view_page.html ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding runtime/experiments/view_page.html"
+  VERBATIM)
