@@ -188,6 +188,21 @@ std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<d
   return zmp;
 }
 
+std::vector<TipAndZmp> tip_and_zmp(const std::string& file, const std::vector<double>& ss) {
+  OutputLayout l;
+  std::vector<TipAndZmp> out;
+  for (const std::vector<double>& o : kernel_outputs(file, ss, &l)) {
+    TipAndZmp v;
+    std::copy_n(&o[l.tip_position], 3, v.position.begin());
+    std::copy_n(&o[l.tip_rotation], 9, v.rotation.begin());
+    const double* w = &o[l.base_wrench];  // force, then moment about the root frame's origin
+    v.zmp_x = -w[4] / w[2];
+    v.zmp_y = w[3] / w[2];
+    out.push_back(v);
+  }
+  return out;
+}
+
 std::vector<StepValues> step_values(const std::string& file, const std::vector<double>& ss) {
   const nlohmann::json doc = nlohmann::json::parse(file_text(file));
   const nlohmann::json& sole = doc.at("problem").at("swing").at("sole");

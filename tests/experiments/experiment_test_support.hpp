@@ -5,6 +5,7 @@
 // from the sole's outline, not the constraint rows).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,15 @@ std::vector<Rows> data_blocks(const std::string& path);
 
 /// The ZMP x of trajectory FILE at normalised times S, from the ground wrench.
 std::vector<double> zmp_from_wrench(const std::string& file, const std::vector<double>& s);
+
+/// The point kernel's tip pose (root frame) and ZMP (from the ground wrench: x = -n_y / f_z,
+/// y = n_x / f_z) of trajectory FILE at normalised times S.
+struct TipAndZmp {
+  std::array<double, 3> position{};
+  std::array<double, 9> rotation{};  // row-major, tip frame to root frame
+  double zmp_x = 0.0, zmp_y = 0.0;
+};
+std::vector<TipAndZmp> tip_and_zmp(const std::string& file, const std::vector<double>& s);
 
 /// A physical step's conditions at an instant, from the point kernel's tip pose and ground
 /// wrench and the file's problem.swing.sole (not from its constraint rows).
