@@ -19,8 +19,8 @@ using V3 = Vec3<double>;
 // stick figure assumes; along the ZMP x range when the file gives one.
 constexpr std::pair<double, double> kDefaultSoleX{-0.05, 0.05};
 constexpr double kDefaultSoleHalfWidth = 0.03;
-// The trunk box reaches this far beyond the body's joints (and their mirror images through its
-// centre of mass), so that a body whose joints lie on a line still gets a box.
+// The trunk box reaches this far beyond the body's joints and centre of mass, so that a body
+// whose joints lie on a line still gets a box.
 constexpr double kTrunkPadding = 0.015;
 
 /// X rounded to 1 / SCALE (a power of ten), with -0 as 0; null when not finite.
@@ -58,21 +58,28 @@ Soles soles(const ExperimentTrajectory& t) {
   return s;
 }
 
-/// The half extents of the trunk's box in its body frame, centred on its centre of mass: the
-/// box that holds where the body meets the chain (its frame origin, its child joint or the tip)
-/// and the mirror images of those points through the centre of mass.
-V3 trunk_half_extents(const Model& model, size_t body) {
-  const V3 com = model.bodies[body].com;
+/// The trunk's box in its body frame: the box, along the body's axes, that holds where the body
+/// meets the chain (its frame origin, and its child joint or the tip) and its centre of mass, as
+/// the stick figure draws the trunk from the hips to the centre of mass.
+struct TrunkBox {
+  V3 centre, half;
+};
+TrunkBox trunk_box(const Model& model, size_t body) {
   const V3 child =
       body < model.joints.size() ? model.joints[body].placement.pos : model.tip_placement.pos;
-  V3 half;
+  V3 lo = model.bodies[body].com, hi = lo;
   for (const V3& p : {V3(), child})
-    for (int i = 0; i < 3; ++i) half[i] = std::max(half[i], std::fabs(p[i] - com[i]));
-  for (int i = 0; i < 3; ++i) half[i] += kTrunkPadding;
-  return half;
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  TrunkBox b;
+  for (int i = 0; i < 3; ++i) {
+    b.centre[i] = 0.5 * (lo[i] + hi[i]);
+    b.half[i] = 0.5 * (hi[i] - lo[i]) + kTrunkPadding;
+  }
+  return b;
 }
 
-Json frames(const ViewStep& step, int samples, size_t trunk, const Polygon& swing) {
+Json frames(const ViewStep& step, int samples, size_t trunk, const V3& trunk_centre,
+            const Polygon& swing) {
   const ExperimentTrajectory& t = step.t;
   const Transform<double>& world = step.world_T_root;
   const int z = zmp_signal(t);
@@ -88,7 +95,7 @@ Json frames(const ViewStep& step, int samples, size_t trunk, const Polygon& swin
     append(c, world * p.tip.pos);
     chain.push_back(std::move(c));
     const Transform<double> trunk_pose = world * p.bodies[trunk];
-    Json b = point(trunk_pose * t.mk.model.bodies[trunk].com);
+    Json b = point(trunk_pose * trunk_centre);
     for (double r : trunk_pose.rot.m) b.push_back(length(r));
     box.push_back(std::move(b));
     Json w = Json::array();
@@ -188,10 +195,11 @@ Json step_json(const ViewStep& step, const std::string& name, const ViewSettings
   j["stance_sole"] = stance;
   j["soles_assumed"] = sole.assumed;
   j["trunk_body"] = trunk;
-  j["trunk_half"] = point(trunk_half_extents(model, trunk));
+  const TrunkBox box = trunk_box(model, trunk);
+  j["trunk_half"] = point(box.half);
   if (auto boxes = zmp_boxes(step, sole.stance, settings.box_splits))
     j["boxes"] = std::move(*boxes);
-  j["frames"] = frames(step, settings.samples, trunk, sole.swing);
+  j["frames"] = frames(step, settings.samples, trunk, box.centre, sole.swing);
   return j;
 }
 

@@ -11,7 +11,8 @@
 //               "stance_sole": [[x, y, z], ...],
 //               "soles_assumed" (no contact.sole / swing.sole in the file: a rectangle 6 cm
 //                                wide along the ZMP x range, or 10 cm long without one),
-//               "trunk_body": I, "trunk_half": [hx, hy, hz] (the heaviest body's box),
+//               "trunk_body": I, "trunk_half": [hx, hy, hz] (the heaviest body's box, from
+//                                 its joints to its centre of mass, along its axes),
 //               "boxes": {"setting": TEXT, "items": [{"from", "to", "corners": [[x, y, z] x 4]
 //                          or null when unbounded}]}          (only with a certificate),
 //               "frames": {"t": [...],                          // N instants, both ends
