@@ -8,9 +8,9 @@
 # (mu / sqrt 2) f_z, which lies inside the cone), every swing-sole corner above the ground and
 # 1.5 cm up at mid-step, every joint limit. The URDF path is relative to this file.
 #
-# Not cyclic: mirroring the 3-D posture onto the other leg would flip the signs of the roll and
-# yaw joints, which the planner's mirror map does not do yet; and a step that starts flat on the
-# ground cannot be mirrored onto itself (boundary.hpp). Rest to rest instead.
+# Not cyclic: one step, rest to rest, its end posture free. walk.yaml in this folder plans the
+# mirrored step (it ends in the mirror image of its start, the roll and yaw joints turned the
+# other way) and chains it into a walk.
 model:
   urdf: hoap3.urdf
   root: l_sole

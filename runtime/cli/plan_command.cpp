@@ -48,6 +48,9 @@ int plan_walk_command(const Problem& p, const std::string& output,
                    : "step 2 (and every even step), stance ")
         << w.problems[k].model.root << ":\n"
         << planner::plan_summary(w.problems[k], w.results[k]);
+  out << "safeplan: walk: step 1 solved in " << w.solve_seconds << " s ("
+      << (w.passes > 1 ? "twice: its image failed, solved again with headroom" : "once")
+      << "), its mirror image certified in " << w.certify_seconds << " s\n";
   out << "safeplan: walk: " << w.message
       << (w.document.is_null() ? "; nothing written" : "; wrote " + output) << "\n";
   return w.exit_code;

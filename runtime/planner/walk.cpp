@@ -1,5 +1,6 @@
 #include "runtime/planner/walk.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -116,6 +117,11 @@ Problem with_headroom(const Problem& step, const Model& model) {
   return p;
 }
 
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
 }  // namespace
 
 Problem walk_step_problem(const Problem& walk, int k) {
@@ -181,7 +187,10 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   PlanOptions attempt = options;
   for (int pass = 0; pass < 2; ++pass) {
     const Problem solve = pass == 0 ? w.problems[0] : with_headroom(w.problems[0], first.model);
+    const auto started = Clock::now();
     PlanResult r = plan(solve, first, attempt);
+    w.passes = pass + 1;
+    w.solve_seconds += seconds_since(started);
     if (!r.document) {
       w.results = {r};
       w.exit_code = r.exit_code;
@@ -209,7 +218,9 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
                                            second.model, walk.source);
     const Json given = {{"status", "given"},
                         {"given", "the mirror image of step 1 (runtime/planner/walk.hpp)"}};
+    const auto certifying = Clock::now();
     w.results[1] = certify_given(w.problems[1], second, image, given, options);
+    w.certify_seconds += seconds_since(certifying);
     if (w.results[0].certified && w.results[1].certified) break;
   }
 
@@ -243,6 +254,10 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   w.document = {{"format", kWalkFormat},
                 {"certified", certified},
                 {"duration", duration},
+                {"planning",
+                 {{"passes", w.passes},
+                  {"solve_seconds", w.solve_seconds},
+                  {"certify_seconds", w.certify_seconds}}},
                 {"problem", {{"source", walk.source}, {"walk", {{"steps", steps}}}}},
                 {"continuity", continuity},
                 {"placements", placements},

@@ -7,24 +7,27 @@
 // at that step's stance sole, and placements[k] the world pose of step k's stance sole (the
 // first one's frame is the world's).
 //
-// How: one solve, not one NLP over the whole walk. The walk's problem is a mirrored step
+// How: one step solved, not one NLP over the whole walk. The walk's problem is a mirrored step
 // (cyclic: mirror) from rest to rest: it ends in the mirror image of its start posture (left
 // and right joints swapped, roll and yaw turned the other way: frontend/mirror_signs.hpp). The
 // next step, on the other sole, is that step's mirror image, q'_j(t) = s_j q_m(j)(t): it starts
 // exactly where the first ended (the same numbers, the sign flip is exact) and ends where the
 // first began. So the steps alternate between two postures, both at rest, and step k + 2 is step
-// k again, one stride further on. Each mirrored step is certified on its own chain (rooted at the
-// other sole, its own kernels) by the same rows as a plan (certify_given), so an asymmetric robot
-// fails there instead of passing on the other leg's word. An NLP over the whole walk would be N
-// times larger for the same steps; a sequence of solves, each from where the previous one ended,
-// failed on the first exchange of feet (measured on the HOAP-3: the greedy first step ends with
-// the body over its stance foot, from which the next stance foot cannot take the load at rest).
+// k again, one stride further on. The mirror image is certified on its own chain (rooted at the
+// other sole, its own kernels) by the same rows as a plan (certify_given). A robot that is not
+// its own mirror image can fail there (the HOAP-3's chest is 0.9 mm off centre: the image of a
+// step whose torques touch their limits exceeds them by up to 3 %); step 1 is then solved again,
+// from where the first solve ended, with headroom (kHeadroomEffort, kHeadroomSole) and both are
+// certified with the real limits. Tried and rejected: a sequence of solves, each from where the
+// previous one ended, failed at the first exchange of feet (the greedy first step ends with the
+// body over its stance foot, from which the other foot cannot take the load at rest); solving
+// the other sole from the image reached the other sole's limits and failed on the first.
 // The price of rest-to-rest steps: the walk pauses at each support exchange (a quasi-static
 // gait, the support changing feet while the robot stands still on both).
 //
-// At the exchange both soles are on the ground to within kFlatBand (constraints.hpp,
-// ConstraintOptions::swing_ground_band): the mirror lands the new swing sole up to that much
-// below the stance plane where the old one left up to that much above it.
+// At the exchange both soles are on the ground to within kFlatBand, either side
+// (ConstraintOptions::swing_ground_band): the mirror lands the new swing sole up to that much
+// below the stance plane where the old one may leave up to that much above it.
 #pragma once
 
 #include <functional>
@@ -64,6 +67,9 @@ struct WalkResult {
   int exit_code = 1;                // 0 only when certified
   std::string message;
   nlohmann::ordered_json document;  // the walk document, when both steps have a document
+  int passes = 0;                   // solves of step 1: 1, or 2 with headroom for its image
+  double solve_seconds = 0.0;       // their wall time (kernels not included)
+  double certify_seconds = 0.0;     // wall time certifying the images on the other sole
 };
 
 /// Plans WALK (walk.steps >= 1). Throws UserError as plan().

@@ -1,9 +1,8 @@
 # A periodic 5 cm step of the HOAP-3 on the 12-joint legs (a test of the 3-D mirror, issue 16):
 # the end posture is the start's mirror image, positions and velocities, with the roll and yaw
 # joints turned the other way (frontend/mirror_signs.hpp). The swing sole's start pose is given as
-# equalities; the end pose follows from the mirror condition. No swing-sole rows: a sole that
-# starts flat on the ground cannot be mirrored onto itself with a margin (boundary.hpp), so this
-# is not a physical step, only the mirror's test. Classical, so that the test is quick.
+# equalities; the end pose follows from the mirror condition. No swing-sole rows (walk.yaml has
+# them): this is the mirror's test, classical so that it is quick.
 model:
   urdf: ../../models/hoap3/hoap3.urdf
   root: l_sole

@@ -139,6 +139,9 @@ TEST_F(PhysicalCertificate, DroppingTheRowsFromTheProblemBlockIsRefused) {
   }
 }
 
+// A periodic step flat on the ground at both ends: the end follows from the start under the
+// mirror, to within the contact band below the ground, so a flat end above it as well leaves
+// only an exact contact. (Without the end pose the step plans: models/hoap3/walk.yaml.)
 TEST_F(PhysicalCertificate, AFlatStartWithAMirroredEndIsRefusedWithTheReason) {
   std::string text = slurp(kSource + "/models/hoap3/step5cm_physical.yaml");
   const auto replace = [&](const std::string& from, const std::string& to) {
@@ -152,10 +155,11 @@ TEST_F(PhysicalCertificate, AFlatStartWithAMirroredEndIsRefusedWithTheReason) {
   const CommandRun r = safeplan("plan " + (dir / "periodic.yaml").string() + " -o " +
                                 (dir / "periodic.json").string());
   EXPECT_EQ(r.exit, 2) << r.err;
-  EXPECT_NE(r.err.find("trajectory.cyclic: expected cyclic: none for a swing sole that starts "
-                       "flat on the ground"),
+  EXPECT_NE(r.err.find("boundary.end: expected no end pose flat on the ground under the "
+                       "periodic condition"),
             std::string::npos)
       << r.err;
+  EXPECT_NE(r.err.find("drop boundary.end"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "periodic.json"));
 }
 
