@@ -10,6 +10,7 @@
 
 #include "frontend/errors.hpp"
 #include "runtime/experiments/stick_kinematics.hpp"
+#include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion::experiments {
 namespace {
@@ -21,20 +22,6 @@ std::string shown(const Json& v) {
   std::string text = v.dump();
   if (text.size() > 60) text = text.substr(0, 57) + "...";
   return text;
-}
-
-Json read_json(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw UserError(describe(file, "(file)", "a readable trajectory or walk document",
-                             std::string("cannot open: ") + std::strerror(errno)));
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return Json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
-    throw UserError(describe(file, "(document)", "valid JSON", e.what()));
-  }
 }
 
 /// Three finite numbers at KEY of the placement P, or DEFAULT_VALUE when P has no such key and
@@ -112,7 +99,7 @@ double ViewInput::duration() const {
 }
 
 ViewInput read_view_input(const std::string& file) {
-  const Json doc = read_json(file);
+  const Json doc = read_json_file(file);
   const std::string dir = std::filesystem::path(file).parent_path().string();
   const std::string base_dir = dir.empty() ? "." : dir;
   const std::string expected =

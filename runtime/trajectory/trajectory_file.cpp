@@ -310,7 +310,7 @@ TrajectoryDocument parse_trajectory(const Json& doc, const std::string& source) 
 Json read_json_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw UserError(describe(path, "(file)", "a readable trajectory file",
+    throw UserError(describe(path, "(file)", "a readable trajectory or walk document",
                              std::string("cannot open: ") + std::strerror(errno)));
   }
   std::stringstream buffer;
