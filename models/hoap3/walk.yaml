@@ -5,8 +5,8 @@
 # mu = 0.5, every swing-sole corner above the ground, 1.5 cm lift at mid-step, every joint limit.
 # The first step is mirrored (it ends in the mirror image of its start posture) and at rest at
 # both ends; the second is its mirror image on the right sole's chain, certified there; the
-# third is the first again, one stride on (runtime/planner/walk.hpp). The support changes feet
-# while the robot stands still on both. The end pose follows from the start under the mirror.
+# third is the first again, one stride on (runtime/planner/walk.hpp). The joints are at rest when
+# the support changes feet (docs/WALK.md). The end pose follows from the start under the mirror.
 model:
   urdf: hoap3.urdf
   root: l_sole

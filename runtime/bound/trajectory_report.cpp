@@ -136,7 +136,7 @@ ConstraintOptions constraint_options(const Json& doc, const std::string& source)
     // Derived from the file's own conditions like the planner derives it, never read from it.
     const bool cyclic = p.contains("cyclic") && p["cyclic"].is_string() &&
                         (p["cyclic"] == "mirror" || p["cyclic"] == "periodic");
-    if (cyclic) o.swing_ground_band = kFlatBand;
+    if (cyclic && o.swing_flat_start) o.swing_ground_band = kFlatBand;
   }
   if (p.contains("clearance")) {
     if (!p["clearance"].is_number())

@@ -1,5 +1,6 @@
 // `safeplan plan`: one solve of a problem file, the trajectory written with its certificate, and
 // a human summary on stdout (docs/DESIGN.md, section 8).
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -40,6 +41,9 @@ int plan_walk_command(const Problem& p, const std::string& output,
     if (it == chains.end()) it = chains.emplace(step.model.root, checked_kernels(step)).first;
     return it->second;
   };
+  // Both chains' checks and kernels before any solve, so that an error in the second is not
+  // found minutes later.
+  for (int k = 0; k < std::min(2, p.walk->steps); ++k) kernels(planner::walk_step_problem(p, k));
   const planner::WalkResult w = planner::plan_walk(p, kernels, options);
   if (!w.document.is_null()) planner::write_walk(output, w);
   std::ostream& out = w.exit_code == 0 ? std::cout : std::cerr;

@@ -178,9 +178,6 @@ int verify_walk(const nlohmann::ordered_json& walk, const VerifyFlags& f) {
   for (size_t k = 0; k < it->size(); ++k) {
     const std::string source = f.file + ": steps[" + std::to_string(k) + "]";
     docs.push_back(parse_trajectory((*it)[k], source));
-    if (k > 0 && docs[k].model.root != docs[k - 1].model.tip)
-      problems.push_back(source + " stands on " + docs[k].model.root + ", not on " +
-                         docs[k - 1].model.tip + " where the previous step put its foot");
     std::optional<Problem> step;
     if (trusted) step = planner::walk_step_problem(*trusted, static_cast<int>(k));
     bool ok = false;
@@ -189,6 +186,7 @@ int verify_walk(const nlohmann::ordered_json& walk, const VerifyFlags& f) {
                                       step ? &*step : nullptr, ok));
     certified = certified && ok;
   }
+  planner::check_walk_structure(docs, problems);
   const nlohmann::ordered_json continuity = planner::walk_continuity(docs, problems);
   for (const std::string& p : problems) std::cerr << "verify: " << p << "\n";
   certified = certified && problems.empty();
@@ -221,7 +219,8 @@ Command add_verify_command(CLI::App& app) {
   add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
             const nlohmann::ordered_json json = read_json_file(f->file);
-            if (json.is_object() && json.value("format", "") == planner::kWalkFormat)
+            if (json.is_object() && json.contains("format") && json["format"].is_string() &&
+                json["format"] == planner::kWalkFormat)
               return verify_walk(json, *f);
             std::optional<Problem> trusted;
             if (!f->problem.empty()) trusted = read_problem_file(f->problem);

@@ -140,7 +140,7 @@ ConstraintOptions problem_constraint_options(const Problem& problem, const Model
     o.swing_lift_at = problem.swing_lift_at();
     o.swing_flat_start = swing_sole_flat(problem, problem.start);
     o.swing_flat_end = swing_sole_flat(problem, problem.end);
-    if (problem.cyclic != CyclicMode::None) o.swing_ground_band = kFlatBand;
+    if (problem.cyclic != CyclicMode::None && o.swing_flat_start) o.swing_ground_band = kFlatBand;
   }
   if (has_contact_rows(o)) o.min_normal_force = normal_force_minimum(problem.normal_min, model);
   return o;

@@ -45,7 +45,8 @@ double jump(const std::map<std::string, double>& a, const std::map<std::string, 
   for (const auto& [name, value] : a) {
     const auto it = b.find(name);
     if (it == b.end()) return std::numeric_limits<double>::infinity();
-    worst = std::fmax(worst, std::fabs(value - it->second));
+    const double d = std::fabs(value - it->second);
+    if (!(d <= worst)) worst = d;  // NaN stays: it fails the tolerance
   }
   return worst;
 }
@@ -93,17 +94,22 @@ std::vector<std::pair<double, double>> shrunk(const std::vector<std::pair<double
     const auto [x0, y0] = poly[i];
     const auto [x1, y1] = poly[(i + 1) % n];
     const double len = std::hypot(x1 - x0, y1 - y0);
+    if (!(len > 1e-9)) return poly;  // a repeated corner: no headroom rather than NaN
     const double nx = -inward * (y1 - y0) / len, ny = inward * (x1 - x0) / len;
     lines.push_back({nx, ny, nx * x0 + ny * y0 + d});
   }
   std::vector<std::pair<double, double>> out;
+  double shrunk_area = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const Line& a = lines[(i + n - 1) % n];
     const Line& b = lines[i];
     const double det = a.nx * b.ny - a.ny * b.nx;
+    if (!(std::fabs(det) > 1e-12)) return poly;  // collinear corners, likewise
     out.emplace_back((a.c * b.ny - a.ny * b.c) / det, (a.nx * b.c - a.c * b.nx) / det);
   }
-  return out;
+  for (size_t i = 0; i < n; ++i)
+    shrunk_area += out[i].first * out[(i + 1) % n].second - out[(i + 1) % n].first * out[i].second;
+  return shrunk_area * area > 0.0 ? out : poly;  // a sole too small to shrink keeps its size
 }
 
 /// STEP with headroom for its mirror image: every effort limit of MODEL kHeadroomEffort lower,
@@ -151,6 +157,46 @@ Trajectory mirrored_step(const Trajectory& step, const Model& from, const Mirror
     points.push_back(std::move(p));
   }
   return Trajectory(step.basis(), step.duration(), std::move(points));
+}
+
+void check_walk_structure(const std::vector<TrajectoryDocument>& steps,
+                          std::vector<std::string>& problems) {
+  const auto problem = [&](size_t k) -> const Json& {
+    static const Json empty = Json::object();
+    const Json& e = steps[k].extra;
+    return e.contains("problem") && e["problem"].is_object() ? e["problem"] : empty;
+  };
+  const auto sole = [&](size_t k, const char* block) {
+    const Json& p = problem(k);
+    return p.contains(block) && p[block].is_object() && p[block].contains("sole") ? p[block]["sole"]
+                                                                                  : Json();
+  };
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const std::string step = "step " + std::to_string(k + 1) + ": ";
+    const Json& p = problem(k);
+    const bool flat = p.contains("swing") && p["swing"].is_object() &&
+                      p["swing"].contains("flat") && p["swing"]["flat"].is_object() &&
+                      p["swing"]["flat"].value("start", false) == true;
+    if (p.value("cyclic", "") != "mirror" || p.value("rest", false) != true || !flat ||
+        sole(k, "contact").is_null() || sole(k, "swing").is_null())
+      problems.push_back(step +
+                         "not a walk's step: its problem block must state cyclic mirror, rest, "
+                         "a contact sole and a swing sole flat on the ground at the start");
+    if (k == 0) continue;
+    const ModelReference &a = steps[k - 1].model, &b = steps[k].model;
+    if (b.root != a.tip || b.tip != a.root)
+      problems.push_back(step + "its chain runs from " + b.root + " to " + b.tip + ", not from " +
+                         a.tip + " to " + a.root + " (the previous step's tip and root)");
+    if (b.urdf != a.urdf || b.plane != a.plane || b.locks != a.locks ||
+        b.accept_inertia != a.accept_inertia || b.frames != a.frames)
+      problems.push_back(step +
+                         "another robot than the previous step's (model urdf, plane, locks, "
+                         "accept_inertia or frames differ)");
+    if (sole(k, "contact") != sole(k - 1, "swing") || sole(k, "swing") != sole(k - 1, "contact"))
+      problems.push_back(step +
+                         "its stance sole is not the outline the previous step swung (or its "
+                         "swing sole not the previous stance sole)");
+  }
 }
 
 Json walk_continuity(const std::vector<TrajectoryDocument>& steps,
@@ -240,6 +286,7 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
     stance = stance * chain_tip_pose(mk.model, last_posture(r.document->trajectory));
   }
   std::vector<std::string> problems;
+  check_walk_structure(docs, problems);
   const Json continuity = walk_continuity(docs, problems);
   certified = certified && continuity["ok"].get<bool>();
   w.certified = certified;

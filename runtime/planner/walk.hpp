@@ -22,8 +22,10 @@
 // previous one ended, failed at the first exchange of feet (the greedy first step ends with the
 // body over its stance foot, from which the other foot cannot take the load at rest); solving
 // the other sole from the image reached the other sole's limits and failed on the first.
-// The price of rest-to-rest steps: the walk pauses at each support exchange (a quasi-static
-// gait, the support changing feet while the robot stands still on both).
+// The price of rest-to-rest steps: the joint velocities are zero at each support exchange, but the
+// accelerations are not (q'' = 0 too would need the centre of mass over both soles at once). The
+// load changes feet at once: the accelerations, torques and ZMP jump there, as in any model
+// without a double-support phase, and each step's certificate covers its own closed interval.
 //
 // At the exchange both soles are on the ground to within kFlatBand, either side
 // (ConstraintOptions::swing_ground_band): the mirror lands the new swing sole up to that much
@@ -74,6 +76,14 @@ struct WalkResult {
 
 /// Plans WALK (walk.steps >= 1). Throws UserError as plan().
 WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const PlanOptions& options);
+
+/// What makes consecutive STEPS one robot's walk, from their own documents: every step states
+/// cyclic mirror, rest and a swing sole flat at its start (so the feet meet the ground at each
+/// exchange); step k + 1 runs from step k's tip to its root on the same robot (URDF, plane,
+/// locks, accepted inertias, frames) and stands on the outline step k swung. Appends one line per
+/// failure to PROBLEMS.
+void check_walk_structure(const std::vector<TrajectoryDocument>& steps,
+                          std::vector<std::string>& problems);
 
 /// The joint positions' and velocities' jumps between consecutive STEPS (by joint name; a joint
 /// missing from either side is a jump of infinity) against kContinuityTolerance:

@@ -653,6 +653,20 @@ void parse_walk(const Reader& r, const Value& v, Problem& p) {
   if (p.swing_sole.empty() || p.sole.empty())
     r.fail(v, "contact.sole and swing.sole for a walk", "a walk without them",
            "each foot is the stance sole of every other step");
+  // The feet meet the ground at each exchange only when the swing sole starts flat on it.
+  const PoseTarget& s = p.start;
+  const bool flat = s.z && *s.z == p.swing_clearance && s.pitch && *s.pitch == 0.0 &&
+                    s.roll.value_or(0.0) == 0.0 && p.swing_clearance == 0.0;
+  if (!flat)
+    r.fail(v,
+           "a walk whose swing sole starts flat on the ground (boundary.start z 0, pitch 0, "
+           "roll 0 or unset; swing.clearance 0)",
+           "another start", "each step's start is where the previous one put its foot down");
+  const PoseTarget& e = p.end;
+  if (e.x || e.y || e.z || e.roll || e.pitch || e.yaw || !e.joints.empty() || !s.joints.empty())
+    r.fail(v, "a walk with no boundary.end and no joint targets",
+           "boundary.end or boundary.start.joints",
+           "the end of each step is the mirror image of its start");
   p.walk = w;
 }
 
