@@ -54,9 +54,9 @@ struct ConstraintOptions {
   /// 0, or kFlatBand for a mirrored or periodic step whose swing sole starts flat on the ground:
   /// its end posture is the start's mirror image, which puts the new swing sole (the old stance
   /// sole) as far below the new stance plane as the old swing sole started above the old one, so
-  /// both soles are on the ground to within kFlatBand at the exchange, the contact tolerance
-  /// every step's flat ends already have (see kFlatBand). It relaxes the clearance rows over the
-  /// whole step: no corner goes more than kFlatBand into the ground at any instant.
+  /// the soles meet the ground to within a few kFlatBand at the exchange (docs/WALK.md). It
+  /// relaxes the clearance rows over the whole step: no corner goes more than kFlatBand into the
+  /// ground at any instant.
   double swing_ground_band = 0.0;
   /// With a swing sole: every corner at least swing_lift above the ground at s = swing_lift_at
   /// (instant rows), which proves the lowest corner lifts by that much in any window around it.

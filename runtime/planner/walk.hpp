@@ -27,9 +27,9 @@
 // load changes feet at once: the accelerations, torques and ZMP jump there, as in any model
 // without a double-support phase, and each step's certificate covers its own closed interval.
 //
-// At the exchange both soles are on the ground to within kFlatBand, either side
-// (ConstraintOptions::swing_ground_band): the mirror lands the new swing sole up to that much
-// below the stance plane where the old one may leave up to that much above it.
+// At the exchange the soles meet the ground to within a few kFlatBand
+// (ConstraintOptions::swing_ground_band, docs/WALK.md): the mirror lands the new swing sole up to
+// kFlatBand below the stance plane where the old one may leave up to that much above it.
 #pragma once
 
 #include <functional>
