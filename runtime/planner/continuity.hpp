@@ -40,8 +40,8 @@ double end_derivative(const Trajectory& trajectory, int joint, int order, bool a
 /// is not null, also that problem's. True when every requirement holds. Throws UserError naming
 /// SOURCE and the key when problem.cyclic, problem.rest or problem.rest_acceleration is
 /// malformed.
-bool check_continuity(const TrajectoryDocument& doc, const Model& model,
-                      const std::string& source, const Problem* trusted,
-                      nlohmann::ordered_json& report, std::vector<std::string>& problems);
+bool check_continuity(const TrajectoryDocument& doc, const Model& model, const std::string& source,
+                      const Problem* trusted, nlohmann::ordered_json& report,
+                      std::vector<std::string>& problems);
 
 }  // namespace safemotion::planner

@@ -47,8 +47,8 @@ struct NlpSpec {
   int degree = 3;
   int control_points = 4;
   CyclicMode cyclic = CyclicMode::Mirror;
-  int rest_order = 0;                            // CyclicMap: 1 q' = 0, 2 also q'' = 0 at the ends
-  std::vector<int> mirror;                       // joint partners (mirror_permutation)
+  int rest_order = 0;            // CyclicMap: 1 q' = 0, 2 also q'' = 0 at the ends
+  std::vector<int> mirror;       // joint partners (mirror_permutation)
   std::vector<int> mirror_sign;  // their signs in the mirrored posture (empty: all +1)
   std::pair<double, double> duration{0.1, 5.0};  // bounds on T
   /// Per joint, bounds on every one of its control points (empty: unbounded).

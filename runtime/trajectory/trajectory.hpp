@@ -140,8 +140,8 @@ class CyclicMap {
   std::vector<std::vector<double>> control_points(const std::vector<double>& x) const;
   /// The parameters of a trajectory (its fixed control points are ignored; see cyclic_residual).
   std::vector<double> to_parameters(const Trajectory& trajectory) const;
-  /// max_i |P[i][n-1] - s(i) P[mirror(i)][0]| (0 for None): how far a trajectory's positions are from
-  /// cyclic (planner/continuity.hpp checks every condition).
+  /// max_i |P[i][n-1] - s(i) P[mirror(i)][0]| (0 for None): how far a trajectory's positions are
+  /// from cyclic (planner/continuity.hpp checks every condition).
   double cyclic_residual(const Trajectory& trajectory) const;
 
   /// Chain rule through the map: given dF/dP[i][j] and dF/dT, return dF/dX (dF/dX[k] = sum of

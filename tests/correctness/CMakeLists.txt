@@ -40,57 +40,37 @@ target_compile_definitions(test_kernels PRIVATE
                            SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}")
 gtest_discover_tests(test_kernels TEST_PREFIX "kernels." DISCOVERY_MODE PRE_TEST)
 
-# The main job's physical step, planned by safeplan, checked by KDL, MPFR and urdfdom alone.
-add_test(NAME physical_step.plan
-         COMMAND safeplan plan ${PROJECT_SOURCE_DIR}/models/hoap3/step5cm_physical.yaml
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/physical_step.json)
-set_tests_properties(physical_step.plan PROPERTIES FIXTURES_SETUP physical_step)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
-add_executable(test_physical_step test_physical_step.cpp)
-add_dependencies(test_physical_step rerooted_models)
-target_link_libraries(test_physical_step PRIVATE safemotion_kdl_oracle safemotion_interval
-                                                 nlohmann_json::nlohmann_json GTest::gtest_main
-                                                 ${MPFR_LIBRARY} ${GMP_LIBRARY})
-target_compile_definitions(test_physical_step PRIVATE
-  SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
-  SAFEMOTION_PHYSICAL_STEP="${CMAKE_CURRENT_BINARY_DIR}/physical_step.json")
-gtest_discover_tests(test_physical_step TEST_PREFIX "physical_step." DISCOVERY_MODE PRE_TEST
-                     PROPERTIES FIXTURES_REQUIRED physical_step)
-
-# The 3-D mirror: a periodic step on the 12-joint legs, planned by safeplan, its end pose and the
-# foot's rate of change there checked against the mirror image of the start by KDL and MPFR.
-add_test(NAME periodic_mirror.plan
-         COMMAND safeplan plan ${PROJECT_SOURCE_DIR}/tests/data/step3d_periodic.yaml
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/periodic_mirror.json)
-set_tests_properties(periodic_mirror.plan PROPERTIES FIXTURES_SETUP periodic_mirror)
-add_executable(test_periodic_mirror test_periodic_mirror.cpp)
-add_dependencies(test_periodic_mirror rerooted_models)
-target_link_libraries(test_periodic_mirror PRIVATE safemotion_kdl_oracle safemotion_interval
-                                                   nlohmann_json::nlohmann_json GTest::gtest_main
-                                                   ${MPFR_LIBRARY} ${GMP_LIBRARY})
-target_compile_definitions(test_periodic_mirror PRIVATE
-  SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
-  SAFEMOTION_PERIODIC_STEP="${CMAKE_CURRENT_BINARY_DIR}/periodic_mirror.json")
-gtest_discover_tests(test_periodic_mirror TEST_PREFIX "periodic_mirror." DISCOVERY_MODE PRE_TEST
-                     PROPERTIES FIXTURES_REQUIRED periodic_mirror)
-
-# The shipped walk: planned by safeplan, every step and every exchange of feet checked by KDL
-# (on the URDF re-rooted at each stance sole), MPFR and urdfdom alone.
 get_directory_property(hoap3_from_r_sole DIRECTORY ${PROJECT_SOURCE_DIR}/tests/tools
                        DEFINITION hoap3_rerooted_r)
-add_test(NAME walk_oracle.plan
-         COMMAND safeplan plan ${PROJECT_SOURCE_DIR}/models/hoap3/walk.yaml
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/walk.json)
-set_tests_properties(walk_oracle.plan PROPERTIES FIXTURES_SETUP walk_oracle TIMEOUT 600)
-add_executable(test_walk_oracle test_walk_oracle.cpp)
-add_dependencies(test_walk_oracle rerooted_models)
-target_link_libraries(test_walk_oracle PRIVATE safemotion_kdl_oracle safemotion_interval
-                                               nlohmann_json::nlohmann_json GTest::gtest_main
-                                               ${MPFR_LIBRARY} ${GMP_LIBRARY})
-target_compile_definitions(test_walk_oracle PRIVATE
-  SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
-  SAFEMOTION_HOAP3_FROM_R_SOLE="${hoap3_from_r_sole}"
-  SAFEMOTION_WALK="${CMAKE_CURRENT_BINARY_DIR}/walk.json")
-gtest_discover_tests(test_walk_oracle TEST_PREFIX "walk_oracle." DISCOVERY_MODE PRE_TEST
-                     PROPERTIES FIXTURES_REQUIRED walk_oracle)
+
+# plan_oracle_test(NAME PROBLEM DEFINE): `safeplan plan PROBLEM` writes NAME.json (the fixture
+# NAME.plan), and test_NAME.cpp checks it with KDL (on the HOAP-3 re-rooted at either sole), MPFR
+# and urdfdom alone, the file's path in its macro DEFINE.
+function(plan_oracle_test name problem define)
+  add_test(NAME ${name}.plan
+           COMMAND safeplan plan ${problem} -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.json)
+  set_tests_properties(${name}.plan PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 600)
+  add_executable(test_${name} test_${name}.cpp)
+  add_dependencies(test_${name} rerooted_models)
+  target_link_libraries(test_${name} PRIVATE safemotion_kdl_oracle safemotion_interval
+                                             nlohmann_json::nlohmann_json GTest::gtest_main
+                                             ${MPFR_LIBRARY} ${GMP_LIBRARY})
+  target_compile_definitions(test_${name} PRIVATE
+    SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
+    SAFEMOTION_HOAP3_FROM_R_SOLE="${hoap3_from_r_sole}"
+    ${define}="${CMAKE_CURRENT_BINARY_DIR}/${name}.json")
+  gtest_discover_tests(test_${name} TEST_PREFIX "${name}." DISCOVERY_MODE PRE_TEST
+                       PROPERTIES FIXTURES_REQUIRED ${name})
+endfunction()
+
+# The main job's physical step.
+plan_oracle_test(physical_step ${PROJECT_SOURCE_DIR}/models/hoap3/step5cm_physical.yaml
+                 SAFEMOTION_PHYSICAL_STEP)
+# The 3-D mirror: a periodic step on the 12-joint legs, its end pose and the foot's rate of
+# change there against the mirror image of the start.
+plan_oracle_test(periodic_mirror ${PROJECT_SOURCE_DIR}/tests/data/step3d_periodic.yaml
+                 SAFEMOTION_PERIODIC_STEP)
+# The shipped walk: every step and every exchange of feet.
+plan_oracle_test(walk_oracle ${PROJECT_SOURCE_DIR}/models/hoap3/walk.yaml SAFEMOTION_WALK)
