@@ -72,5 +72,9 @@ plan_oracle_test(physical_step ${PROJECT_SOURCE_DIR}/models/hoap3/step5cm_physic
 # change there against the mirror image of the start.
 plan_oracle_test(periodic_mirror ${PROJECT_SOURCE_DIR}/tests/data/step3d_periodic.yaml
                  SAFEMOTION_PERIODIC_STEP)
-# The shipped walk: every step and every exchange of feet.
-plan_oracle_test(walk_oracle ${PROJECT_SOURCE_DIR}/models/hoap3/walk.yaml SAFEMOTION_WALK)
+# The shipped walk: every step and every exchange of feet. Release only: its two 12-joint safe
+# solves take over 10 minutes under AddressSanitizer on 2 cores (the walk's readers and error
+# cases run in both builds).
+if(NOT SAFEMOTION_SANITIZE)
+  plan_oracle_test(walk_oracle ${PROJECT_SOURCE_DIR}/models/hoap3/walk.yaml SAFEMOTION_WALK)
+endif()
