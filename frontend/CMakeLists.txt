@@ -1,7 +1,9 @@
 add_library(safemotion_frontend
   errors.cpp
+  input_file.cpp
   urdf_loader.cpp
   urdf_validation.cpp
+  xml_shape.cpp
   inertia_check.cpp
   added_frames.cpp
   chain_builder.cpp

@@ -4,12 +4,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "frontend/errors.hpp"
+#include "frontend/input_file.hpp"
 #include "frontend/urdf_validation.hpp"
+#include "frontend/xml_shape.hpp"
 
 namespace safemotion {
 namespace {
@@ -80,6 +79,7 @@ LoadedUrdf load_urdf_string(const std::string& xml, const std::string& path) {
   if (has_xacro_element(xml))
     throw UserError(describe(path, "file", "a URDF document", "a xacro file (<xacro:...> elements)",
                              "expand it first: xacro " + path + " > robot.urdf"));
+  check_xml_shape(xml, path);
   LoadedUrdf out;
   out.path = path;
   std::string reason;
@@ -106,15 +106,7 @@ LoadedUrdf load_urdf_string(const std::string& xml, const std::string& path) {
 }
 
 LoadedUrdf load_urdf(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw UserError(describe(path, "file", "a URDF file", "a directory or special file"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw UserError(describe(path, "file", "a readable URDF file", "a path that cannot be opened"));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_urdf_string(buffer.str(), path);
+  return load_urdf_string(read_input_file(path, "URDF file", kMaxUrdfBytes), path);
 }
 
 }  // namespace safemotion
