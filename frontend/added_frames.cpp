@@ -7,6 +7,7 @@
 
 #include "frontend/errors.hpp"
 #include "frontend/name_suggestions.hpp"
+#include "frontend/urdf_validation.hpp"
 
 namespace safemotion {
 namespace {
@@ -20,12 +21,25 @@ class FrameCheck {
       : urdf_(urdf), model_(*urdf.model), options_(options) {}
 
   void run() const {
+    if (options_.frames.size() > kMaxAddedFrames) {
+      const auto [file, element] = frame_element(options_, urdf_.path, "", "");
+      throw UserError(describe(file, options_.frames_file.empty() ? "--frame" : options_.frames_key,
+                               "at most " + std::to_string(kMaxAddedFrames) + " frames",
+                               std::to_string(options_.frames.size()) + " frames",
+                               "docs/LIMITS.md"));
+    }
     std::set<std::string> names;
     for (const FrameSpec& f : options_.frames) {
       check_name(f);
       if (!names.insert(f.name).second)
         fail(f, "", "a name no other frame has", quoted(f.name) + " again");
       check_finite(f, "xyz", f.xyz);
+      for (double x : f.xyz)
+        if (std::fabs(x) > kMaxLength)
+          fail(f, "xyz",
+               "offsets within " + std::to_string(static_cast<int>(kMaxLength)) +
+                   " m (docs/LIMITS.md)",
+               std::to_string(x));
       check_finite(f, "rpy", f.rpy);
     }
     for (const FrameSpec& f : options_.frames) check_parent(f);

@@ -3,6 +3,7 @@
 // treats it exactly as the same <link> and <joint type="fixed"> written into the URDF by hand.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 
@@ -11,6 +12,10 @@
 
 namespace safemotion {
 
+/// The most frames one chain may add (docs/LIMITS.md): far more than soles and tool points need,
+/// and few enough that the checks among them (parents, cycles) stay instant.
+inline constexpr std::size_t kMaxAddedFrames = 256;
+
 /// The name of the fixed joint that attaches frame NAME to its parent.
 std::string frame_joint_name(const std::string& frame);
 
@@ -18,7 +23,7 @@ std::string frame_joint_name(const std::string& frame);
 /// serve several chains). A frame may hang from a URDF link or from another frame, in any order.
 /// Throws UserError naming OPTIONS.frames_file (or the URDF and --frame) and the frame's key: an
 /// unknown parent (with the nearest names), a name that is already a link (or a joint's), a
-/// cycle among frames, a non-finite offset.
+/// cycle among frames, a non-finite offset, more than kMaxAddedFrames frames.
 LoadedUrdf with_frames(const LoadedUrdf& urdf, const ChainOptions& options);
 
 /// The file and key a message about frame NAME (and its sub-key FIELD, if any) names: the

@@ -11,6 +11,7 @@
 #include "frontend/errors.hpp"
 #include "frontend/inertia_check.hpp"
 #include "frontend/name_suggestions.hpp"
+#include "frontend/urdf_validation.hpp"
 
 namespace safemotion {
 namespace {
@@ -326,6 +327,24 @@ class ChainBuilder {
             " (e.g. " + lock_it + "); " + opt_in));
   }
 
+  /// A held joint places the bodies beyond it: at a value that is not finite (a mimic of a mimic
+  /// can overflow), or a prismatic one further than kMaxLength, their inertias and the dynamics
+  /// built from them would not be numbers.
+  void check_held_value(const urdf::Joint& j, double value) const {
+    const bool prismatic = j.type == urdf::Joint::PRISMATIC;
+    if (std::isfinite(value) && (!prismatic || std::fabs(value) <= kMaxLength)) return;
+    const auto given = lock_reason_.find(j.name);
+    const auto [file, element] =
+        given != lock_reason_.end() && given->second == "--lock"
+            ? lock_element(j.name)
+            : std::pair<std::string, std::string>{urdf_.path, "joint '" + j.name + "'"};
+    throw UserError(
+        describe(file, element,
+                 prismatic ? "a held value within " + exact_text(kMaxLength) + " m (docs/LIMITS.md)"
+                           : "a finite held value",
+                 exact_text(value) + (j.mimic ? " (from its <mimic>)" : "")));
+  }
+
   struct Visit {
     std::string link;
     int body;
@@ -344,6 +363,13 @@ class ChainBuilder {
                    "at least one moving (unlocked revolute, continuous or prismatic) joint",
                    options_.root == options_.tip ? "the same link twice" : "none",
                    "choose --root and --tip further apart"));
+    if (n > kMaxChainJoints)
+      throw UserError(describe(
+          urdf_.path, "chain '" + options_.root + "' -> '" + options_.tip + "'",
+          "at most " + std::to_string(kMaxChainJoints) + " moving joints (docs/LIMITS.md)",
+          std::to_string(n),
+          "the dynamics of a longer chain take minutes and gigabytes to generate; lock joints "
+          "(--lock) or choose --root and --tip closer together"));
     joints_.resize(n);
     sums_.resize(n + 1);
     links_.resize(n + 1);
@@ -392,6 +418,7 @@ class ChainBuilder {
       return {next, it->second + 1, backwards ? inverse(x) : Transform<double>()};
     }
     const double value = held_value(j);
+    check_held_value(j, value);
     if (j.type == urdf::Joint::FIXED) {
       merged_fixed_.push_back(j.name);
     } else {

@@ -8,6 +8,10 @@
 
 namespace safemotion {
 
+/// The most moving joints a chain may have (docs/LIMITS.md): the generated dynamics grow faster
+/// than the square of the joint count (48 joints: 2 s and 130 MB; 500 would take hours).
+inline constexpr int kMaxChainJoints = 64;
+
 /// OPTIONS.frames are added to (a copy of) the URDF first (frontend/added_frames.hpp), so the
 /// root and tip may name them. Throws UserError (naming the file and the link or joint) when the
 /// chain cannot be built.

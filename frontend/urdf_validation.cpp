@@ -27,6 +27,18 @@ bool finite_pose(const urdf::Pose& p) {
          std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
 }
 
+bool within(double v, double limit) { return std::fabs(v) <= limit; }
+
+/// An <origin> no further than kMaxLength along any axis (finite_pose checked first).
+void check_origin_length(const urdf::Pose& p, const std::string& file, const std::string& element) {
+  if (within(p.position.x, kMaxLength) && within(p.position.y, kMaxLength) &&
+      within(p.position.z, kMaxLength))
+    return;
+  throw UserError(describe(
+      file, element + " <origin>", "xyz within " + fmt(kMaxLength) + " m (docs/LIMITS.md)",
+      "xyz=\"" + fmt(p.position.x) + " " + fmt(p.position.y) + " " + fmt(p.position.z) + "\""));
+}
+
 void validate_link(const urdf::Link& link, const std::string& file,
                    std::vector<std::string>& warnings) {
   if (!link.inertial) return;
@@ -34,12 +46,22 @@ void validate_link(const urdf::Link& link, const std::string& file,
   const std::string element = link_element(link.name) + " <inertial>";
   if (!std::isfinite(in.mass) || in.mass < 0.0)
     throw UserError(describe(file, element, "a finite mass >= 0 kg", "mass " + fmt(in.mass)));
+  if (!within(in.mass, kMaxMass))
+    throw UserError(describe(file, element,
+                             "a mass of at most " + fmt(kMaxMass) + " kg (docs/LIMITS.md)",
+                             "mass " + fmt(in.mass)));
   if (!finite_pose(in.origin))
     throw UserError(describe(file, element, "a finite <origin>", "a non-finite value"));
+  check_origin_length(in.origin, file, link_element(link.name) + " <inertial>");
   const double entries[] = {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
   for (double e : entries)
     if (!std::isfinite(e))
       throw UserError(describe(file, element, "finite inertia entries", "a non-finite value"));
+  for (double e : entries)
+    if (!within(e, kMaxInertia))
+      throw UserError(
+          describe(file, element + " <inertia>",
+                   "entries of at most " + fmt(kMaxInertia) + " kg m^2 (docs/LIMITS.md)", fmt(e)));
   // Whether the inertia is a rigid body's is checked when the chain is built (inertia_check.hpp):
   // only then is it known whether the link is on the chain, where an impossible inertia is an
   // error, or lumped into a chain body, where it may be harmless.
@@ -55,6 +77,14 @@ void validate_joint(const urdf::Joint& joint, const std::string& file) {
   if (!finite_pose(joint.parent_to_joint_origin_transform))
     throw UserError(
         describe(file, element + " <origin>", "finite xyz and rpy", "a non-finite value"));
+  check_origin_length(joint.parent_to_joint_origin_transform, file, element);
+  if (joint.mimic && !(within(joint.mimic->multiplier, kMaxMimicFactor) &&
+                       within(joint.mimic->offset, kMaxMimicFactor)))
+    throw UserError(
+        describe(file, element + " <mimic>",
+                 "a multiplier and an offset within " + fmt(kMaxMimicFactor) + " (docs/LIMITS.md)",
+                 "multiplier=\"" + fmt(joint.mimic->multiplier) + "\" offset=\"" +
+                     fmt(joint.mimic->offset) + "\""));
   const bool moving = joint.type == urdf::Joint::REVOLUTE ||
                       joint.type == urdf::Joint::CONTINUOUS || joint.type == urdf::Joint::PRISMATIC;
   if (!moving) return;
