@@ -1,9 +1,14 @@
 #include "codegen/generate.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 #include "codegen/emit/emitters.hpp"
@@ -34,6 +39,29 @@ std::vector<GeneratedFile> generate_kernels(const Model& model, const Compiled& 
           {"manifest.json", emit_manifest(k, model)}};
 }
 
+namespace {
+
+/// Writes TEXT to a new file named PREFIX and six random characters and returns its name, or ""
+/// when it cannot. mkstemp creates it exclusively: a name that exists, a symbolic link planted in
+/// the output directory among them, is never opened.
+std::string write_new_file(const std::string& prefix, const std::string& text) {
+  std::string tmp = prefix + "XXXXXX";
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) return "";
+  bool ok = ::fchmod(fd, 0644) == 0;  // mkstemp creates 0600
+  for (std::size_t done = 0; ok && done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    ok = n > 0;
+    if (ok) done += static_cast<std::size_t>(n);
+  }
+  ok = ::close(fd) == 0 && ok;
+  if (!ok) ::unlink(tmp.c_str());
+  return ok ? tmp : "";
+}
+
+}  // namespace
+
 void write_files(const std::string& dir, const std::vector<GeneratedFile>& files) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -41,21 +69,21 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
   if (ec) throw UserError(describe(dir, "-o", "a directory that can be created", ec.message()));
   std::vector<std::pair<fs::path, fs::path>> staged;  // temporary, final
   auto discard = [&] {
-    for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ec);
+    std::error_code ignored;
+    for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ignored);
   };
   for (const GeneratedFile& f : files) {
     const fs::path final_path = fs::path(dir) / f.name;
-    const fs::path tmp = fs::path(dir) / ("." + f.name + ".tmp");
-    staged.emplace_back(tmp, final_path);
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << f.text;
-    out.close();
-    if (!out) {
+    const std::string tmp =
+        write_new_file((fs::path(dir) / ("." + f.name + ".tmp-")).string(), f.text);
+    if (tmp.empty()) {
       discard();
       throw UserError(
           describe(final_path.string(), "output file", "a writable location", "a write failure"));
     }
+    staged.emplace_back(tmp, final_path);
   }
+  // rename() replaces a symbolic link at the final name; it never writes through one.
   for (const auto& [tmp, final_path] : staged) {
     fs::rename(tmp, final_path, ec);
     if (ec) {

@@ -10,12 +10,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "frontend/errors.hpp"
 #include "runtime/planner/setup.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::experiments {
 namespace {
@@ -216,34 +216,30 @@ void write_outputs(const std::string& dir,
   if (ec) throw UserError(describe(dir, "-o", "a directory that can be created", ec.message()));
 
   // Every output under a hidden temporary name first (temporary, final), renamed at the end.
-  const std::string suffix = ".tmp-" + std::to_string(::getpid());
+  // Each temporary is created new (write_temporary_file), gnuplot's outputs too before gnuplot
+  // writes them, so no symbolic link planted in DIR is ever written through.
   std::vector<std::pair<fs::path, fs::path>> staged;
-  auto stage = [&](const std::string& name) {
-    staged.emplace_back(fs::path(dir) / ("." + name + suffix), fs::path(dir) / name);
-    return staged.back().first;
-  };
   auto discard = [&] {
     std::error_code ignored;
     for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ignored);
   };
   auto write_text = [&](const std::string& name, const std::string& text) {
-    const fs::path tmp = stage(name);
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
+    const fs::path final_path = fs::path(dir) / name;
+    try {
+      const std::string prefix = (fs::path(dir) / ("." + name + ".tmp-")).string();
+      staged.emplace_back(write_temporary_file(prefix, text, final_path.string()), final_path);
+    } catch (const UserError&) {
       discard();
-      throw UserError(describe((fs::path(dir) / name).string(), "output file",
-                               "a writable location", "a write failure"));
+      throw;
     }
-    return tmp;
+    return staged.back().first;
   };
 
   std::map<std::string, fs::path> data_files;  // final name -> staged path
   for (const auto& [name, text] : text_files) data_files[name] = write_text(name, text);
   for (const GnuplotFigure& f : figures) {
     const fs::path script = write_text(f.name + ".gp", f.script);
-    const fs::path png = stage(f.name + ".png"), svg = stage(f.name + ".svg");
+    const fs::path png = write_text(f.name + ".png", ""), svg = write_text(f.name + ".svg", "");
     const auto data = data_files.find(f.name + ".dat");
     const std::string variables =
         "dir=" + quoted(dir) + "; png=" + quoted(png.string()) + "; svg=" + quoted(svg.string()) +

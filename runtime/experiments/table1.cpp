@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <ostream>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "frontend/errors.hpp"
 #include "runtime/bound/trajectory_report.hpp"
 #include "runtime/planner/setup.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion {
 namespace {
@@ -55,26 +55,6 @@ std::string pct(double eps) {
 }
 
 std::string ms(double seconds) { return fmt("%.3g", 1e3 * seconds); }
-
-/// Writes TEXT to PATH atomically (a temporary beside it, then rename).
-void write_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.close();
-    if (!f) {
-      std::filesystem::remove(tmp);
-      throw UserError(path + ": cannot write the file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw UserError(path + ": cannot write the file: " + ec.message());
-  }
-}
 
 FunctionSet constraint_set(const std::string& name, const std::vector<Constraint>& cs) {
   FunctionSet set{name, {}, {}};
@@ -547,8 +527,8 @@ int run_table1(const Table1Options& o, const std::vector<KernelSet>& available, 
   if (!o.output_dir.empty()) {
     std::filesystem::create_directories(o.output_dir);
     const std::filesystem::path dir(o.output_dir);
-    write_file((dir / "table1.dat").string(), data_file(rows, extended, forms, o));
-    write_file((dir / "table1_results.md").string(), md.str());
+    write_file_atomically((dir / "table1.dat").string(), data_file(rows, extended, forms, o));
+    write_file_atomically((dir / "table1_results.md").string(), md.str());
     out << "\nwrote " << (dir / "table1.dat").string() << " and "
         << (dir / "table1_results.md").string() << "; plot with: gnuplot -e \"dir='" << o.output_dir
         << "'\" scripts/plot_table1.gp\n";

@@ -54,8 +54,11 @@ void check_output_location(const std::string& path) {
                  "the directory '" + dir + "' is not writable: " + std::strerror(errno)));
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  std::string tmp = path + ".tmp-XXXXXX";
+std::string write_temporary_file(const std::string& prefix, const std::string& text,
+                                 const std::string& path) {
+  // mkstemp creates the file with O_CREAT | O_EXCL: a name that exists, a symbolic link planted
+  // there among them, is never opened, so the text cannot land anywhere but in a new file.
+  std::string tmp = prefix + "XXXXXX";
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) {
     const int error = errno;
@@ -68,8 +71,19 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   if (error == 0 && !write_all(fd, text.data(), text.size())) error = errno;
   if (error == 0 && ::fsync(fd) != 0) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
   if (error != 0) {
+    ::unlink(tmp.c_str());
+    throw UserError(describe(path, "(file)", "a writable location",
+                             std::string("write failed: ") + std::strerror(error)));
+  }
+  return tmp;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = write_temporary_file(path + ".tmp-", text, path);
+  // rename() replaces whatever PATH names, a symbolic link included, and never writes through it.
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
     ::unlink(tmp.c_str());
     throw UserError(describe(path, "(file)", "a writable location",
                              std::string("write failed: ") + std::strerror(error)));

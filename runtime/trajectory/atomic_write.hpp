@@ -1,5 +1,6 @@
 // Writing files so that readers never see a partial one: a whole file through a temporary file
 // beside it, flushed to disk, then renamed over it; and every byte of a buffer to a descriptor.
+// Neither ever follows a symbolic link someone planted in the output directory.
 #pragma once
 
 #include <cstddef>
@@ -7,8 +8,16 @@
 
 namespace safemotion {
 
-/// Writes TEXT to PATH atomically. Throws UserError naming PATH when it cannot be written.
+/// Writes TEXT to PATH atomically. Throws UserError naming PATH when it cannot be written. A
+/// symbolic link at PATH is replaced by the file, never written through; so is one planted at any
+/// temporary name.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// Writes TEXT to a new file named PREFIX and six random characters (created exclusively: never
+/// an existing file, never through a symbolic link), mode 0644, flushed to disk, and returns its
+/// name; the caller renames it into place. Throws UserError naming PATH (the final file).
+std::string write_temporary_file(const std::string& prefix, const std::string& text,
+                                 const std::string& path);
 
 /// Throws the UserError write_file_atomically would when PATH's directory does not exist, is not
 /// a directory or cannot be written, so that a command can refuse before its work rather than

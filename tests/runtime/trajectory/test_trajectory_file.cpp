@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "frontend/errors.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 #include "runtime/trajectory/trajectory_file.hpp"
 
 namespace safemotion {
@@ -158,6 +159,39 @@ TEST_F(TrajectoryFile, WriteFailureIsAUserErrorAndLeavesNothing) {
   std::ofstream(target) << "old";
   write_trajectory_file(target, sample_document());
   EXPECT_NO_THROW(read_trajectory_file(target));
+}
+
+// A symbolic link planted at the output path is replaced by the file, never written through: the
+// file it points to keeps its content (issue 17). The temporary file beside the output is
+// created exclusively, so a link planted at a temporary name is not followed either: it is
+// simply not the name used.
+TEST_F(TrajectoryFile, APlantedSymlinkIsReplacedNotFollowed) {
+  const std::string victim = path("victim.txt"), target = path("traj.json");
+  std::ofstream(victim) << "precious";
+  ASSERT_EQ(::symlink(victim.c_str(), target.c_str()), 0);
+  write_trajectory_file(target, sample_document());
+  EXPECT_EQ(slurp(victim), "precious");
+  EXPECT_FALSE(fs::is_symlink(target));
+  EXPECT_NO_THROW(read_trajectory_file(target));
+
+  // A dangling link (to where an attacker wants a file created) is replaced too.
+  const std::string dangling = path("dangling.json"), nowhere = path("created-through-link");
+  ASSERT_EQ(::symlink(nowhere.c_str(), dangling.c_str()), 0);
+  write_file_atomically(dangling, "text\n");
+  EXPECT_FALSE(fs::exists(nowhere));
+  EXPECT_EQ(slurp(dangling), "text\n");
+
+  // The temporary file is a new regular file even where every name it might take is a link:
+  // write_temporary_file never opens a name that exists.
+  const std::string prefix = path("out.tmp-");
+  for (int i = 0; i < 8; ++i) {
+    const std::string tmp = write_temporary_file(prefix, "fresh", path("out"));
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(tmp))) << tmp;
+    EXPECT_EQ(slurp(tmp), "fresh");
+    fs::remove(tmp);
+    ASSERT_EQ(::symlink(victim.c_str(), tmp.c_str()), 0);  // taken now: the next one differs
+  }
+  EXPECT_EQ(slurp(victim), "precious");
 }
 
 // The certificate is computed for the exact knots j/N, so a stored knot must be exactly the
