@@ -10,6 +10,7 @@
 #include <map>
 
 #include "frontend/errors.hpp"
+#include "frontend/input_file.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::multistart {
@@ -32,9 +33,51 @@ std::string read_all(int fd, const std::string& path) {
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) fail_io(path, "cannot read it");
     if (got == 0) return text;
+    if (text.size() + static_cast<std::size_t>(got) > kMaxResultsBytes)
+      throw UserError(describe(path, "(file)", "a readable results file",
+                               "a file of more than " + size_text(kMaxResultsBytes),
+                               "a results file may hold at most " + size_text(kMaxResultsBytes) +
+                                   " (docs/LIMITS.md); choose another -o"));
     text.append(buf, static_cast<std::size_t>(got));
   }
 }
+
+// Settings as "a.b.c" -> compact JSON, for naming what differs.
+void flatten(const Json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
+  if (j.is_object() && !j.empty()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+  } else {
+    out[prefix] = j.dump();
+  }
+}
+
+// The settings keys the summary reads (summary.cpp) must have the types multistart_settings
+// writes: a settings line edited by hand to hold, say, "cost": 4 is refused here, not when the
+// summary is written.
+void check_settings_types(const Json& settings, const std::string& path) {
+  const auto expect = [&](const Json& within, const std::string& where, const char* key,
+                          bool (Json::*is)() const noexcept, const char* what) {
+    const auto it = within.find(key);
+    if (it == within.end() || ((*it).*is)()) return;
+    throw UserError(
+        describe(path, "line 1, settings " + where + key, what, it->dump().substr(0, 40), kHint));
+  };
+  expect(settings, "", "problem_file", &Json::is_string, "a string");
+  expect(settings, "", "method", &Json::is_string, "a string");
+  expect(settings, "", "cost", &Json::is_string, "a string");
+  expect(settings, "", "dense_samples", &Json::is_number_integer, "an integer");
+  for (const char* block : {"model", "problem", "discretisation", "solver"})
+    expect(settings, "", block, &Json::is_object, "an object");
+  const auto d = settings.find("discretisation");
+  if (d == settings.end()) return;
+  for (const char* key : {"grid", "intervals", "splits"})
+    expect(*d, "discretisation.", key, &Json::is_number_integer, "an integer");
+  expect(*d, "discretisation.", "tol", &Json::is_number, "a number");
+  expect(*d, "discretisation.", "form", &Json::is_string, "a string");
+}
+
+}  // namespace
 
 ResultsContent parse_results(const std::string& text, const std::string& path) {
   ResultsContent c;
@@ -58,11 +101,13 @@ ResultsContent parse_results(const std::string& text, const std::string& path) {
       if (line.compare(0, prefix.size(), prefix) != 0)
         throw UserError(describe(path, "line 1", "'" + prefix + "{settings}'",
                                  "'" + line.substr(0, 60) + "'", kHint));
+      check_json_depth(line.substr(prefix.size()), path, "line 1");
       c.settings = Json::parse(line.substr(prefix.size()), nullptr, false);
       if (!c.settings.is_object())
         throw UserError(describe(path, "line 1",
                                  "the settings as a JSON object after '" + prefix + "'",
                                  "'" + line.substr(prefix.size(), 60) + "'", kHint));
+      check_settings_types(c.settings, path);
     } else if (line_number == 2) {
       if (line != csv_header())
         throw UserError(
@@ -86,30 +131,8 @@ ResultsContent parse_results(const std::string& text, const std::string& path) {
   }
 }
 
-// Settings as "a.b.c" -> compact JSON, for naming what differs.
-void flatten(const Json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
-  if (j.is_object() && !j.empty()) {
-    for (auto it = j.begin(); it != j.end(); ++it)
-      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
-  } else {
-    out[prefix] = j.dump();
-  }
-}
-
-}  // namespace
-
 ResultsContent read_results(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail_io(path, "cannot open it");
-  std::string text;
-  try {
-    text = read_all(fd, path);
-  } catch (...) {
-    ::close(fd);
-    throw;
-  }
-  ::close(fd);
-  return parse_results(text, path);
+  return parse_results(read_input_file(path, "results file", kMaxResultsBytes), path);
 }
 
 void check_settings(const Json& found, const Json& wanted, const std::string& path) {
@@ -138,15 +161,23 @@ void check_settings(const Json& found, const Json& wanted, const std::string& pa
 
 ResultsWriter::ResultsWriter(const std::string& path, const Json& settings) : path_(path) {
   struct stat st;
-  if (::stat(path.c_str(), &st) != 0) {
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+    throw UserError(describe(path, "(file)", "a results file", "a symbolic link",
+                             "runs are appended to the file in place, never through a link: "
+                             "name the file itself, or choose another -o"));
+  if (::lstat(path.c_str(), &st) != 0) {
     if (errno != ENOENT) fail_io(path, "cannot inspect it");
     write_file_atomically(path, std::string("# ") + kResultsFormat + " " + settings.dump() + "\n" +
                                     csv_header() + "\n");
     created_ = true;
   }
-  fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  // O_NOFOLLOW: a link planted after the check above is refused too, not appended through.
+  fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (fd_ < 0) fail_io(path, "cannot open it");
   try {
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode))
+      throw UserError(describe(path, "(file)", "a results file (a regular file)",
+                               "a directory or a special file", kHint));
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
       throw UserError(describe(path, "(file)", "a results file no other process is writing",
                                "one locked by another safeplan multistart",

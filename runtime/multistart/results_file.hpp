@@ -33,6 +33,9 @@ struct ResultsContent {
 /// Reads a results file; throws UserError naming PATH when it is not one or is malformed.
 ResultsContent read_results(const std::string& path);
 
+/// The same from the file's TEXT (PATH names it in messages).
+ResultsContent parse_results(const std::string& text, const std::string& path);
+
 /// Throws UserError (exit 2) naming PATH and every setting that differs between the file's
 /// settings FOUND and the command's WANTED; "problem_file" is not compared (the same problem may
 /// be named by another path: its content is).

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "frontend/errors.hpp"
@@ -21,10 +22,18 @@ std::string number(double v, int digits) {
   return buf;
 }
 
+// TEXT with every byte that is not part of valid UTF-8 replaced by U+FFFD (nlohmann's replace
+// handler): a status quoting a user's file may hold any bytes, and the summary is JSON.
+std::string as_utf8(const std::string& text) {
+  using Json = nlohmann::json;
+  return Json::parse(Json(text).dump(-1, ' ', false, Json::error_handler_t::replace))
+      .get<std::string>();
+}
+
 // RFC 4180: a field with a comma or quote is quoted, its quotes doubled. Line breaks and other
 // control characters (a solver message may hold some) become spaces: one run, one line.
 std::string quoted(const std::string& field) {
-  std::string text = field;
+  std::string text = as_utf8(field);
   for (char& c : text)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
   if (text.find_first_of(",\"") == std::string::npos) return text;
@@ -174,6 +183,7 @@ RunRecord parse_csv_row(const std::string& line, const std::string& file, long l
     in.fail("cost_function", "time or energy", f[2]);
   r.status = f[3];
   if (r.status.empty()) in.fail("status", "a solver status", f[3]);
+  if (as_utf8(r.status) != r.status) in.fail("status", "text in UTF-8", as_utf8(f[3]));
   r.solver_converged = in.flag("converged", f[4]);
   r.cost = in.optional_real("cost", f[5]);
   const std::uint64_t iterations = in.unsigned_integer("iterations", f[6]);
@@ -184,6 +194,8 @@ RunRecord parse_csv_row(const std::string& line, const std::string& file, long l
   r.certified = in.flag("certified", f[9]);
   r.worst_violation = in.optional_real("worst_violation", f[10]);
   r.worst_constraint = f[11];
+  if (as_utf8(r.worst_constraint) != r.worst_constraint)
+    in.fail("worst_constraint", "text in UTF-8", as_utf8(f[11]));
   return r;
 }
 

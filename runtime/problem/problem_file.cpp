@@ -1,22 +1,24 @@
 #include "runtime/problem/problem_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <vector>
 
 #include "frontend/errors.hpp"
+#include "frontend/input_file.hpp"
 #include "frontend/name_suggestions.hpp"
 #include "runtime/bound/constraints.hpp"
 
@@ -28,6 +30,10 @@ namespace fs = std::filesystem;
 // Degrees above this are refused (as when reading a trajectory file, so every plan can be read
 // back).
 constexpr int kMaxDegree = 20;
+// The largest discretisations a problem file may ask for (docs/LIMITS.md).
+constexpr int kMaxGrid = 10000;
+constexpr int kMaxIntervals = 10000;
+constexpr int kMaxSplits = 1 << 20;  // as safeplan bound --splits
 // Values quoted in messages are cut to this many characters.
 constexpr std::size_t kMaxQuote = 60;
 // The key path of the whole document (its keys' paths are their names).
@@ -75,30 +81,48 @@ bool non_finite_spelling(std::string s) {
   return s == "inf" || s == "infinity" || s == "nan";
 }
 
-// Compact flow-style text of a node: [2, 1], {lower: 1}, 'quoted'.
-std::string render(const YAML::Node& n) {
+// Compact flow-style text of a node: [2, 1], {lower: 1}, 'quoted', appended to OUT until it
+// holds more than kMaxQuote characters (a message quotes no more, and aliases can make a small
+// file's node astronomically large: [*a, *a] with a: [*b, *b] and so on).
+void render_into(const YAML::Node& n, std::string& out) {
+  if (out.size() > kMaxQuote) return;
   switch (n.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
-      return "null";
+      out += "null";
+      return;
     case YAML::NodeType::Scalar:
-      return n.Tag() == "?" ? n.Scalar() : "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence: {
-      std::string out = "[";
-      for (std::size_t i = 0; i < n.size(); ++i) out += (i > 0 ? ", " : "") + render(n[i]);
-      return out + "]";
-    }
+      out += n.Tag() == "?" ? n.Scalar() : "'" + n.Scalar() + "'";
+      return;
+    case YAML::NodeType::Sequence:
+      out += "[";
+      for (std::size_t i = 0; i < n.size() && out.size() <= kMaxQuote; ++i) {
+        if (i > 0) out += ", ";
+        render_into(n[i], out);
+      }
+      out += "]";
+      return;
     case YAML::NodeType::Map: {
-      std::string out = "{";
+      out += "{";
       bool first = true;
-      for (const auto& kv : n) {
-        out += (first ? "" : ", ") + render(kv.first) + ": " + render(kv.second);
+      for (auto it = n.begin(); it != n.end() && out.size() <= kMaxQuote; ++it) {
+        if (!first) out += ", ";
+        render_into(it->first, out);
+        out += ": ";
+        render_into(it->second, out);
         first = false;
       }
-      return out + "}";
+      out += "}";
+      return;
     }
   }
-  return "?";
+  out += "?";
+}
+
+std::string render(const YAML::Node& n) {
+  std::string out;
+  render_into(n, out);
+  return out;
 }
 
 // What a value is, for "got ...".
@@ -359,12 +383,12 @@ ModelReference parse_model(const Reader& r, const Value& v, const std::string& b
   }
   if (const Value* links = b.find("accept_inertia")) {
     if (!links->node.IsSequence()) r.fail(*links, "a list of link names");
+    std::set<std::string> listed;  // a set: a long list must not take quadratic time
     for (std::size_t i = 0; i < links->node.size(); ++i) {
       const Value link{links->node[i], links->node[i].Mark(),
                        links->path + "[" + std::to_string(i) + "]"};
       std::string name = r.text(link, "a link name");
-      const auto& listed = model.accept_inertia;
-      if (std::find(listed.begin(), listed.end(), name) != listed.end())
+      if (!listed.insert(name).second)
         r.fail(link, "a link name not listed before", "'" + clip(name) + "' again");
       model.accept_inertia.push_back(std::move(name));
     }
@@ -404,7 +428,7 @@ void parse_trajectory(const Reader& r, const Value& v, Problem& p) {
   const Block b(r, v, {"degree", "control_points", "cyclic"});
   if (const Value* degree = b.find("degree")) p.degree = r.integer(*degree, 1, kMaxDegree);
   const Value* count = b.find("control_points");
-  if (count != nullptr) p.control_points = r.integer(*count, 1);
+  if (count != nullptr) p.control_points = r.integer(*count, 1, kMaxControlPoints);
   if (p.control_points < p.degree + 1) {
     const std::string expected = "at least degree + 1 = " + std::to_string(p.degree + 1);
     if (count != nullptr) r.fail(*count, expected);
@@ -585,9 +609,11 @@ void parse_discretisation(const Reader& r, const Value& v, Discretisation& d) {
   if (const Value* x = b.find("method")) {
     d.method = r.choice(*x, {"classical", "safe"}) == 0 ? MethodKind::Classical : MethodKind::Safe;
   }
-  if (const Value* x = b.find("grid")) d.grid = r.integer(*x, 2);
-  if (const Value* x = b.find("intervals")) d.intervals = r.integer(*x, 1);
-  if (const Value* x = b.find("splits")) d.splits = r.integer(*x, 1);
+  // Bounded so that a typo cannot ask for a solve of days (docs/LIMITS.md); plans use tens to
+  // hundreds.
+  if (const Value* x = b.find("grid")) d.grid = r.integer(*x, 2, kMaxGrid);
+  if (const Value* x = b.find("intervals")) d.intervals = r.integer(*x, 1, kMaxIntervals);
+  if (const Value* x = b.find("splits")) d.splits = r.integer(*x, 1, kMaxSplits);
   if (const Value* x = b.find("form")) {
     const std::vector<std::string> forms = {"natural", "centered", "taylor"};
     d.form = forms[r.choice(*x, forms)];
@@ -626,13 +652,15 @@ void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
 /// mirror: {JOINT: JOINT, ...}: explicit left/right pairs, each pair given once (either way).
 void parse_mirror(const Reader& r, const Value& v, Problem& p) {
   const Block b(r, v, {}, "a mapping from a joint to the joint that mirrors it");
+  std::set<std::string> keys, values;  // sets: a long map must not take quadratic time
   for (std::size_t i = 0; i < b.entries().size(); ++i) {
     const std::string& a = b.name(i);
     const std::string other = r.text(b.entries()[i], "a joint name");
     if (other == a) r.fail(b.entries()[i], "a joint other than " + a, "'" + other + "'");
-    for (const auto& [x, y] : p.mirror)
-      if (x == other || y == other || y == a)
-        r.fail(b.entries()[i], "each joint in one pair only", "'" + other + "' paired again");
+    if (keys.count(other) || values.count(other) || values.count(a))
+      r.fail(b.entries()[i], "each joint in one pair only", "'" + other + "' paired again");
+    keys.insert(a);
+    values.insert(other);
     p.mirror[a] = other;
   }
 }
@@ -668,6 +696,48 @@ void parse_walk(const Reader& r, const Value& v, Problem& p) {
            "boundary.end or boundary.start.joints",
            "the end of each step is the mirror image of its start");
   p.walk = w;
+}
+
+// Where each YAML document of a file starts. yaml-cpp 0.7's LoadAll never returns on a ',' at a
+// document's top level (", a: 1", "[a], b"): each document ends without reading it, and the next
+// begins at it again. Two documents starting at the same mark mean exactly that: stop there.
+struct DocumentStarts {
+  std::vector<YAML::Mark> marks;
+  bool stuck = false;
+};
+
+class DocumentStartRecorder : public YAML::EventHandler {
+ public:
+  explicit DocumentStartRecorder(DocumentStarts& out) : out_(out) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    const YAML::Mark& last = out_.marks.empty() ? mark : out_.marks.back();
+    out_.stuck = !out_.marks.empty() && last.pos == mark.pos;
+    out_.marks.push_back(mark);
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  DocumentStarts& out_;
+};
+
+DocumentStarts document_starts(const std::string& text) {
+  DocumentStarts starts;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStartRecorder recorder(starts);
+  while (!starts.stuck && parser.HandleNextDocument(recorder)) {
+  }
+  return starts;
 }
 
 }  // namespace
@@ -713,35 +783,35 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
 }
 
 Problem read_problem_file(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    throw UserError(describe(path, "(file)", "a readable problem file", "a directory"));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw UserError(describe(path, "(file)", "a readable problem file",
-                             std::string("cannot open: ") + std::strerror(errno)));
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  return parse_problem_text(read_input_file(path, "problem file", kMaxProblemBytes), path,
+                            fs::path(path).parent_path().string());
+}
+
+Problem parse_problem_text(const std::string& text, const std::string& path,
+                           const std::string& base_dir) {
   const Reader r(path);
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(buffer.str());
+    const DocumentStarts starts = document_starts(text);
+    if (starts.stuck)
+      throw UserError(describe(r.where(starts.marks.back()), "(document)", "valid YAML",
+                               "text the YAML parser cannot read past",
+                               "a ',' outside any [...] or {...}?"));
+    if (starts.marks.empty()) {
+      throw UserError(describe(path, "(document)", "a mapping (the problem's keys)",
+                               "nothing (the file is empty)"));
+    }
+    if (starts.marks.size() > 1) {
+      throw UserError(describe(r.where(starts.marks[1]), "(document)", "one YAML document",
+                               std::to_string(starts.marks.size()) + " documents"));
+    }
+    doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw UserError(describe(r.where(e.mark), "(document)", "valid YAML", e.msg));
   } catch (const YAML::Exception& e) {
     throw UserError(describe(path, "(document)", "valid YAML", e.what()));
   }
-  if (docs.empty()) {
-    throw UserError(describe(path, "(document)", "a mapping (the problem's keys)",
-                             "nothing (the file is empty)"));
-  }
-  if (docs.size() > 1) {
-    throw UserError(describe(r.where(docs[1].Mark()), "(document)", "one YAML document",
-                             std::to_string(docs.size()) + " documents"));
-  }
-  return parse_problem(docs[0], path, fs::path(path).parent_path().string());
+  return parse_problem(doc, path, base_dir);
 }
 
 }  // namespace safemotion

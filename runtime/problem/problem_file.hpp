@@ -10,7 +10,7 @@
 //                   radians in the parent's frame, default 0), so model.root and model.tip
 //                   (and the soles, given in their frames) may name them; PARENT is a URDF link
 //                   or another frame (any order, no cycles); recorded in the trajectory file
-//   trajectory:     { degree: P >= 1, control_points: N >= P + 1,
+//   trajectory:     { degree: P >= 1, control_points: N >= P + 1 (at most 1000),
 //                     cyclic: mirror | periodic | none }
 //                   mirror: q(T) = M q(0) (positions, the paper's; M swaps left and right);
 //                   periodic: also q'(T) = M q'(0); none: no condition between the ends;
@@ -45,7 +45,8 @@
 //   boundary.start.joints / boundary.end.joints: { JOINT: POSITION, ... }  joint positions (rad,
 //                                               or m) at that end, equalities like the pose's
 //   cost:           time | energy
-//   discretisation: { method: classical | safe, grid: >= 2, intervals: >= 1, splits: >= 1,
+//   discretisation: { method: classical | safe, grid: 2..10000, intervals: 1..10000,
+//                     splits: 1..2^20,
 //                     form: natural | centered | taylor, order: 1..4, tol: >= 0 }
 //   solver:         { tol: > 0, max_iterations: >= 1, restarts: >= 0, margin: >= 0,
 //                     start: random | classical, stall_change: (0, 0.01],
@@ -87,5 +88,9 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
 
 /// Read, parse and validate a problem file (exactly one YAML document). Throws UserError.
 Problem read_problem_file(const std::string& path);
+
+/// The same from the file's TEXT: PATH names it in messages, BASE_DIR as in parse_problem.
+Problem parse_problem_text(const std::string& text, const std::string& path,
+                           const std::string& base_dir);
 
 }  // namespace safemotion

@@ -2,16 +2,13 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "frontend/errors.hpp"
+#include "frontend/input_file.hpp"
 #include "frontend/name_suggestions.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
@@ -252,6 +249,10 @@ Trajectory parse_spline(const Validator& val, const Json& s, double duration,
                "at least " + std::to_string(p + 1) + " numbers (degree " + std::to_string(p) + ")",
                std::to_string(row.size()));
     }
+    if (i == 0 && row.size() > static_cast<std::size_t>(kMaxControlPoints)) {
+      val.fail(key, "at most " + std::to_string(kMaxControlPoints) + " numbers (docs/LIMITS.md)",
+               std::to_string(row.size()));
+    }
     if (i == 0) n = row.size();
     if (row.size() != n) {
       val.fail(key, std::to_string(n) + " numbers (as many as spline.control_points[0])",
@@ -307,23 +308,26 @@ TrajectoryDocument parse_trajectory(const Json& doc, const std::string& source) 
   return TrajectoryDocument{std::move(model), std::move(trajectory), doc};
 }
 
-Json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw UserError(describe(path, "(file)", "a readable trajectory or walk document",
-                             std::string("cannot open: ") + std::strerror(errno)));
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+Json parse_json_text(const std::string& text, const std::string& source) {
+  check_json_depth(text, source, "(document)");
   try {
-    return Json::parse(buffer.str());
+    return Json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
-    throw UserError(describe(path, "(document)", "valid JSON", e.what()));
+    throw UserError(describe(source, "(document)", "valid JSON", e.what()));
   }
+}
+
+Json read_json_file(const std::string& path) {
+  return parse_json_text(read_input_file(path, "trajectory or walk document", kMaxTrajectoryBytes),
+                         path);
 }
 
 TrajectoryDocument read_trajectory_file(const std::string& path) {
   return parse_trajectory(read_json_file(path), path);
+}
+
+TrajectoryDocument parse_trajectory_text(const std::string& text, const std::string& source) {
+  return parse_trajectory(parse_json_text(text, source), source);
 }
 
 Json to_json(const TrajectoryDocument& doc) {

@@ -36,6 +36,10 @@ namespace safemotion {
 
 inline constexpr const char* kTrajectoryFormat = "safemotion-trajectory/1";
 
+/// The most control points per joint a trajectory (or a problem file's trajectory block) may have
+/// (docs/LIMITS.md); plans use tens.
+inline constexpr int kMaxControlPoints = 1000;
+
 /// How to rebuild the model the trajectory was planned for.
 struct ModelReference {
   std::string urdf;
@@ -74,9 +78,15 @@ TrajectoryDocument parse_trajectory(const nlohmann::ordered_json& doc, const std
 /// Read and validate a trajectory file. Throws UserError (naming the file and key).
 TrajectoryDocument read_trajectory_file(const std::string& path);
 
-/// The JSON document in the file at PATH (a trajectory or a walk). Throws UserError naming PATH
-/// when it cannot be read or is not JSON.
+/// The JSON document in the file at PATH (a trajectory or a walk), read within the limits of
+/// docs/LIMITS.md. Throws UserError naming PATH when it cannot be read or is not JSON.
 nlohmann::ordered_json read_json_file(const std::string& path);
+
+/// The same from a file's TEXT (SOURCE names it in messages).
+nlohmann::ordered_json parse_json_text(const std::string& text, const std::string& source);
+
+/// The trajectory in a file's TEXT (SOURCE names it in messages).
+TrajectoryDocument parse_trajectory_text(const std::string& text, const std::string& source);
 
 /// The JSON document for a trajectory (known keys first, then the extra keys in their order).
 /// Throws std::invalid_argument when model.joints does not match the trajectory's joint count.

@@ -3,6 +3,8 @@
 // entry whose checksum is right but whose object the backend rejects (a compile or load error),
 // reported and rebuilt, as is one whose code carries another model's canonical text.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
@@ -186,6 +188,86 @@ TEST(KernelCache, RejectsDamagedEntries) {
   EXPECT_EQ(rewrite(text + "x").problem, "trailing bytes");
   EXPECT_EQ(rewrite("").status, CacheEntry::corrupt);
   fs::remove(path);
+}
+
+// Writers racing on one entry (two safeplan processes compiling the same new robot): each
+// writes its own temporary file and renames it into place, so a reader sees a whole entry, one
+// writer's or the other's, or none yet; never a mixture or a torn one.
+TEST(KernelCache, ConcurrentWritersNeverShowATornEntry) {
+  const std::string path = ::testing::TempDir() + "/safemotion-cache-race-test.kernels";
+  fs::remove(path);
+  constexpr int kWriters = 4, kWrites = 50;
+  std::vector<pid_t> children;
+  for (int w = 0; w < kWriters; ++w) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      // Blobs of a size that takes more than one write() each, different for every writer.
+      const std::vector<std::string> blobs = {std::string(300000, static_cast<char>('a' + w)),
+                                              std::string(1000, static_cast<char>('A' + w))};
+      for (int i = 0; i < kWrites; ++i)
+        if (!write_cache_entry(path, "race", blobs).empty()) _exit(1);
+      _exit(0);
+    }
+    children.push_back(pid);
+  }
+  // Read for as long as any writer runs.
+  std::size_t running = children.size();
+  while (running > 0) {
+    const CacheEntry e = read_cache_entry(path, "race");
+    ASSERT_NE(e.status, CacheEntry::corrupt) << e.problem;
+    if (e.status == CacheEntry::valid) {
+      ASSERT_EQ(e.blobs.size(), 2u);
+      EXPECT_EQ(e.blobs[0], std::string(300000, e.blobs[0][0]));
+      EXPECT_EQ(e.blobs[1][0], e.blobs[0][0] - 'a' + 'A');
+    }
+    int status = 0;
+    for (pid_t& pid : children)
+      if (pid > 0 && waitpid(pid, &status, WNOHANG) == pid) {
+        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+        pid = 0;
+        --running;
+      }
+  }
+  EXPECT_EQ(read_cache_entry(path, "race").status, CacheEntry::valid);
+  for (const auto& e : fs::directory_iterator(::testing::TempDir()))
+    EXPECT_EQ(e.path().filename().string().find("safemotion-cache-race-test.kernels.tmp"),
+              std::string::npos)
+        << "a temporary file left behind: " << e.path();
+  fs::remove(path);
+}
+
+// What else a cache directory may hold at an entry's name: a symbolic link (to /dev/zero, which
+// would never end, or to a file of the user's), a file cut short by a writer that died in the
+// middle of writing in place. Each is unusable, never followed, and writing the entry replaces
+// it without touching what a link points to.
+TEST(KernelCache, LinksAndCutEntriesAreUnusableAndReplaced) {
+  const std::string dir = ::testing::TempDir() + "/safemotion-cache-links-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = dir + "/entry.kernels", victim = dir + "/victim";
+  std::ofstream(victim) << "precious";
+  for (const std::string& to : {std::string("/dev/zero"), victim}) {
+    fs::remove(path);
+    fs::create_symlink(to, path);
+    const CacheEntry e = read_cache_entry(path, "k");
+    EXPECT_EQ(e.status, CacheEntry::corrupt) << to;
+    EXPECT_EQ(e.problem, "not a regular file") << to;
+    ASSERT_EQ(write_cache_entry(path, "k", {"blob"}), "");
+    EXPECT_FALSE(fs::is_symlink(path));
+    EXPECT_EQ(read_cache_entry(path, "k").status, CacheEntry::valid);
+  }
+  std::ostringstream all;
+  all << std::ifstream(victim).rdbuf();
+  EXPECT_EQ(all.str(), "precious");
+
+  ASSERT_EQ(write_cache_entry(path, "k", {std::string(5000, 'x')}), "");
+  const std::uintmax_t size = fs::file_size(path);
+  fs::resize_file(path, size / 2);  // a writer that died half way through
+  const CacheEntry cut = read_cache_entry(path, "k");
+  EXPECT_EQ(cut.status, CacheEntry::corrupt);
+  EXPECT_TRUE(cut.blobs.empty());
+  fs::remove_all(dir);
 }
 
 }  // namespace

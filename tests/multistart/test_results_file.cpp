@@ -1,6 +1,7 @@
 // The results CSV: rows round-trip, a cut last line is discarded, anything else malformed is a
 // user error naming the line, and settings that differ are named.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -113,6 +114,48 @@ TEST(ResultsFile, WriterCreatesAppendsAndResumes) {
   ResultsWriter w(path, renamed);
   ASSERT_EQ(w.existing().records.size(), 2u);
   expect_same(w.existing().records[1], sample_record(2));
+}
+
+// Found by fuzzing (tests/fuzz/corpus/results_csv/finding-*): fields that are not UTF-8, and
+// settings of the wrong type, were read and then threw from the JSON summary (an internal
+// error); both are refused when the file is read, naming the line. A status quoting a user's
+// bytes is written as UTF-8 in the first place.
+TEST(ResultsFile, FieldsAndSettingsTheSummaryCannotUseAreRefused) {
+  const Json settings = {{"method", "safe"}, {"cost", "time"}};
+  std::string bad = csv_row(sample_record(1));
+  bad.replace(bad.find("solved"), 6, "solved\x99");
+  EXPECT_NE(user_error([&] { parse_csv_row(bad, "r.csv", 3); }).find("column status"),
+            std::string::npos);
+  RunRecord r = sample_record(2);
+  r.status = "error: unknown key 'k\xff'";
+  EXPECT_EQ(parse_csv_row(csv_row(r), "r.csv", 3).status, "error: unknown key 'k\xef\xbf\xbd'");
+
+  Json wrong = settings;
+  wrong["cost"] = 4;
+  const std::string message =
+      user_error([&] { parse_results(header(wrong) + csv_row(sample_record(1)) + "\n", "r.csv"); });
+  EXPECT_NE(message.find("r.csv: line 1, settings cost: expected a string, got 4"),
+            std::string::npos)
+      << message;
+  wrong = settings;
+  wrong["discretisation"] = {{"splits", "many"}};
+  EXPECT_NE(user_error([&] {
+              parse_results(header(wrong), "r.csv");
+            }).find("settings discretisation.splits"),
+            std::string::npos);
+}
+
+// Runs are appended to the results file in place, so a symbolic link planted at its name is
+// refused rather than appended through (the file it points to is left alone).
+TEST(ResultsFile, ASymlinkIsNotAppendedThrough) {
+  const TempDir dir;
+  const std::string path = dir.path + "/r.csv", victim = dir.path + "/victim.csv";
+  const Json settings = {{"method", "classical"}, {"cost", "energy"}};
+  write_text(victim, header(settings));
+  ASSERT_EQ(::symlink(victim.c_str(), path.c_str()), 0);
+  EXPECT_NE(user_error([&] { ResultsWriter w(path, settings); }).find("a symbolic link"),
+            std::string::npos);
+  EXPECT_EQ(file_text(victim), header(settings));
 }
 
 TEST(ResultsFile, APartialLastLineIsDiscardedAndCutOff) {

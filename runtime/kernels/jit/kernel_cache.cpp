@@ -1,14 +1,16 @@
 #include "runtime/kernels/jit/kernel_cache.hpp"
 
-#include <unistd.h>
+#include <sys/stat.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include "codegen/model_hash.hpp"
+#include "frontend/errors.hpp"
+#include "frontend/input_file.hpp"
+#include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::jit {
 namespace {
@@ -16,6 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kFormat = "safemotion-kernel-cache/1";
+// Far above any kernel set's objects (the 12-joint legs': a few MiB), so that a file planted in
+// the cache cannot take the memory of the machine.
+constexpr std::size_t kMaxCacheEntryBytes = std::size_t{256} << 20;
 
 std::string env(const char* name) {
   const char* v = std::getenv(name);
@@ -32,12 +37,26 @@ std::string cache_directory() {
 }
 
 CacheEntry read_cache_entry(const std::string& path, const std::string& key) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return {};
   CacheEntry e;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return e;
-  std::ostringstream all;
-  all << in.rdbuf();
-  const std::string data = all.str();
+  e.status = CacheEntry::corrupt;
+  // Only regular files are read: a link or a device in the cache (/dev/zero would never end) is
+  // unusable like any damaged entry, and is removed and rebuilt.
+  if (!S_ISREG(st.st_mode)) {
+    e.problem = "not a regular file";
+    return e;
+  }
+  try {
+    return parse_cache_entry(read_input_file(path, "kernel cache entry", kMaxCacheEntryBytes), key);
+  } catch (const UserError& error) {
+    e.problem = error.what();
+    return e;
+  }
+}
+
+CacheEntry parse_cache_entry(const std::string& data, const std::string& key) {
+  CacheEntry e;
   e.status = CacheEntry::corrupt;
   std::istringstream header(data);
   std::string format, key_word, entry_key, count_word;
@@ -68,6 +87,8 @@ CacheEntry read_cache_entry(const std::string& path, const std::string& key) {
     e.problem = "a damaged header";
     return e;
   }
+  // The blobs are handed out only once all of them are intact: a corrupt entry has none.
+  std::vector<std::string> blobs;
   std::size_t at = static_cast<std::size_t>(header.tellg());
   for (const auto& [size, hash] : sizes) {
     if (data.size() - at < size) {
@@ -80,15 +101,25 @@ CacheEntry read_cache_entry(const std::string& path, const std::string& key) {
       e.problem = "a blob whose checksum does not match";
       return e;
     }
-    e.blobs.push_back(std::move(blob));
+    blobs.push_back(std::move(blob));
   }
   if (at != data.size()) {
     e.problem = "trailing bytes";
-    e.blobs.clear();
     return e;
   }
   e.status = CacheEntry::valid;
+  e.blobs = std::move(blobs);
   return e;
+}
+
+std::string format_cache_entry(const std::string& key, const std::vector<std::string>& blobs) {
+  std::ostringstream out;
+  out << kFormat << "\nkey " << key << "\nblobs " << blobs.size() << "\n";
+  for (const std::string& b : blobs)
+    out << "size " << b.size() << " hash " << codegen::hash_text(b) << "\n";
+  out << "end\n";
+  for (const std::string& b : blobs) out << b;
+  return out.str();
 }
 
 std::string write_cache_entry(const std::string& path, const std::string& key,
@@ -96,22 +127,13 @@ std::string write_cache_entry(const std::string& path, const std::string& key,
   std::error_code ec;
   fs::create_directories(fs::path(path).parent_path(), ec);
   if (ec) return ec.message();
-  std::ostringstream header;
-  header << kFormat << "\nkey " << key << "\nblobs " << blobs.size() << "\n";
-  for (const std::string& b : blobs)
-    header << "size " << b.size() << " hash " << codegen::hash_text(b) << "\n";
-  header << "end\n";
-  // A name private to this process, so concurrent runs never write the same temporary file.
-  const std::string tmp = path + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << header.str();
-    for (const std::string& b : blobs) out.write(b.data(), static_cast<std::streamsize>(b.size()));
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      return "cannot write " + tmp;
-    }
+  // A new file of its own for each writer (mkstemp), so concurrent runs never write the same
+  // temporary file and none writes through a symbolic link planted in the cache directory.
+  std::string tmp;
+  try {
+    tmp = write_temporary_file(path + ".tmp-", format_cache_entry(key, blobs), path);
+  } catch (const UserError& e) {
+    return e.what();
   }
   fs::rename(tmp, path, ec);
   if (ec) {

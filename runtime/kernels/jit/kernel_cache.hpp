@@ -21,6 +21,12 @@ struct CacheEntry {
 /// Reads the entry at PATH and checks it was written for KEY and is intact.
 CacheEntry read_cache_entry(const std::string& path, const std::string& key);
 
+/// The same from the entry's bytes DATA.
+CacheEntry parse_cache_entry(const std::string& data, const std::string& key);
+
+/// The bytes of an entry holding BLOBS for KEY (what write_cache_entry writes).
+std::string format_cache_entry(const std::string& key, const std::vector<std::string>& blobs);
+
 /// Writes the entry (creating the directory). Returns "" on success, else why it failed: a
 /// cache that cannot be written only costs the next run a compile.
 std::string write_cache_entry(const std::string& path, const std::string& key,

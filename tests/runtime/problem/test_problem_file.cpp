@@ -348,6 +348,35 @@ TEST(ProblemFile, FileThatCannotBeRead) {
             std::string::npos);
 }
 
+// Found by fuzzing (tests/fuzz/corpus/problem/finding-*): yaml-cpp 0.7's LoadAll never returns
+// on a ',' at a document's top level; the reader stops there with a message instead (issue 17).
+TEST(ProblemFile, AStrayCommaIsAnErrorNotAHang) {
+  for (const char* text : {",\n", ", modip: r_solat\n", "model: {urdf: a}\n[a], b\n"}) {
+    const std::string message = user_error([&] { parse_problem_text(text, "c.yaml", kHoap3Dir); });
+    EXPECT_NE(message.find("c.yaml:"), std::string::npos) << text << ": " << message;
+    EXPECT_NE(message.find("expected valid YAML"), std::string::npos) << text << ": " << message;
+  }
+  const std::string two = user_error([] { parse_problem_text("a: 1\n---\nb: 2\n", "t.yaml", ""); });
+  EXPECT_NE(two.find("t.yaml:2:1: (document): expected one YAML document, got 2 documents"),
+            std::string::npos)
+      << two;
+}
+
+// Values built from aliases are quoted no further than a message shows (docs/LIMITS.md): ten
+// levels of ten aliases would otherwise render 10^10 scalars.
+TEST(ProblemFile, AliasesAreNotExpandedIntoMessages) {
+  std::string value = "&a0 [x, x, x, x, x, x, x, x, x, x]";
+  for (int i = 1; i < 10; ++i) {
+    std::string level = "&a" + std::to_string(i) + " [" + value;
+    for (int j = 1; j < 10; ++j) level += ", *a" + std::to_string(i - 1);
+    value = level + "]";
+  }
+  const std::string text = std::string(kModel) + "duration: " + value + "\n";
+  const std::string message = user_error([&] { parse_problem_text(text, "a.yaml", kHoap3Dir); });
+  EXPECT_NE(message.find("a.yaml"), std::string::npos) << message;
+  EXPECT_LT(message.size(), 400u) << message;
+}
+
 struct Malformed {
   const char* file;  // in tests/runtime/problem/problems, without .yaml
   const char* text;  // part of the message, starting with the key path
@@ -437,8 +466,8 @@ const Malformed kMalformed[] = {
      "in (0%, 100%], got 'half'"},
     {"cost_unknown", "cost: expected one of time or energy, got 'speed'"},
     {"method_unknown", "discretisation.method: expected one of classical or safe, got 'exact'"},
-    {"grid_too_small", "discretisation.grid: expected an integer >= 2, got '1'"},
-    {"splits_not_integer", "discretisation.splits: expected an integer >= 1, got '12.5'"},
+    {"grid_too_small", "discretisation.grid: expected an integer from 2 to 10000, got '1'"},
+    {"splits_not_integer", "discretisation.splits: expected an integer from 1 to 1048576, got '12.5'"},
     {"order_too_high", "discretisation.order: expected an integer from 1 to 4, got '5'"},
     {"discretisation_tol_negative", "discretisation.tol: expected a number >= 0, got -0.001"},
     {"solver_tol_zero", "solver.tol: expected a number > 0, got 0"},
