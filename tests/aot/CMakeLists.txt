@@ -48,7 +48,11 @@ add_test(NAME jit.parts_a_command_needs
           -DPROBLEM=${PROJECT_SOURCE_DIR}/models/test/arm3d_reach.yaml
           -DTAYLOR_PROBLEM=${PROJECT_SOURCE_DIR}/models/hoap3/step5cm_physical.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_jit.cmake)
-set(jit_tests jit.plan_matches_aot jit.cache jit.parts_a_command_needs)
+find_program(BASH_EXECUTABLE bash REQUIRED)
+add_test(NAME jit.concurrent_first_plans
+  COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_jit_test.sh
+          $<TARGET_FILE:safeplan> ${PROJECT_SOURCE_DIR}/models/test/arm3d_reach.yaml)
+set(jit_tests jit.plan_matches_aot jit.cache jit.parts_a_command_needs jit.concurrent_first_plans)
 if(SAFEMOTION_JIT_BACKEND STREQUAL "clang")
   add_test(NAME jit.system_compiler
     COMMAND ${jit_check} -DMODE=system -DKERNEL_CACHE=${caches}/system
