@@ -10,6 +10,7 @@ endif()
 
 option(SAFEMOTION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SAFEMOTION_BUILD_TESTS "Build the test suite (needs GoogleTest, KDL, MPFI)" ON)
+option(SAFEMOTION_FUZZ "Build the libFuzzer harnesses of tests/fuzz/ instead of the test suite (clang)" OFF)
 
 # Never -ffast-math or any part of it: -fno-fast-math comes after CMAKE_CXX_FLAGS on every compile
 # line and switches them all off again (clang reveals -freciprocal-math, -fassociative-math,
@@ -18,6 +19,17 @@ option(SAFEMOTION_BUILD_TESTS "Build the test suite (needs GoogleTest, KDL, MPFI
 add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
 if(SAFEMOTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Everything instrumented for libFuzzer's coverage and checked by the sanitizers; only the
+# harnesses link libFuzzer's main (tests/fuzz/CMakeLists.txt). docs/FUZZING.md.
+if(SAFEMOTION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SAFEMOTION_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -35,7 +47,10 @@ add_subdirectory(codegen)
 add_subdirectory(generated)
 include(cmake/SafemotionPackage.cmake)
 
-if(SAFEMOTION_BUILD_TESTS)
+if(SAFEMOTION_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(SAFEMOTION_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

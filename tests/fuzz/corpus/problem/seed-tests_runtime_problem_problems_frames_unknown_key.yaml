@@ -1,0 +1,9 @@
+model:
+  urdf: models/hoap3/hoap3.urdf
+  root: stance_sole
+  tip: r_sole
+  plane: sagittal
+frames:
+  stance_sole:
+    parent: l_foot
+    xzy: [0.0, 0.0, -0.04]

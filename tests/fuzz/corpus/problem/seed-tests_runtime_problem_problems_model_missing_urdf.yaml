@@ -1,0 +1,3 @@
+model:
+  root: l_sole
+  tip: r_sole

@@ -1,0 +1,1 @@
+model: ../../../../models/hoap3/hoap3.urdf

@@ -1,0 +1,5 @@
+model:
+  urdf: models/hoap3/hoap3.urdf
+  root: l_sole
+  tip: r_sole
+  plane: coronal

@@ -1,0 +1,9 @@
+model:
+  urdf: models/hoap3/hoap3.urdf
+  root: l_sole
+  tip: r_sole
+  plane: sagittal
+trajectory:
+  cyclic: periodic
+boundary:
+  rest_acceleration: true
