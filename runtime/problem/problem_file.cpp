@@ -1,8 +1,5 @@
 #include "runtime/problem/problem_file.hpp"
 
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/parser.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -21,6 +18,7 @@
 #include "frontend/input_file.hpp"
 #include "frontend/name_suggestions.hpp"
 #include "runtime/bound/constraints.hpp"
+#include "runtime/problem/yaml_documents.hpp"
 
 namespace safemotion {
 namespace {
@@ -696,48 +694,6 @@ void parse_walk(const Reader& r, const Value& v, Problem& p) {
            "boundary.end or boundary.start.joints",
            "the end of each step is the mirror image of its start");
   p.walk = w;
-}
-
-// Where each YAML document of a file starts. yaml-cpp 0.7's LoadAll never returns on a ',' at a
-// document's top level (", a: 1", "[a], b"): each document ends without reading it, and the next
-// begins at it again. Two documents starting at the same mark mean exactly that: stop there.
-struct DocumentStarts {
-  std::vector<YAML::Mark> marks;
-  bool stuck = false;
-};
-
-class DocumentStartRecorder : public YAML::EventHandler {
- public:
-  explicit DocumentStartRecorder(DocumentStarts& out) : out_(out) {}
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    const YAML::Mark& last = out_.marks.empty() ? mark : out_.marks.back();
-    out_.stuck = !out_.marks.empty() && last.pos == mark.pos;
-    out_.marks.push_back(mark);
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-
- private:
-  DocumentStarts& out_;
-};
-
-DocumentStarts document_starts(const std::string& text) {
-  DocumentStarts starts;
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  DocumentStartRecorder recorder(starts);
-  while (!starts.stuck && parser.HandleNextDocument(recorder)) {
-  }
-  return starts;
 }
 
 }  // namespace
