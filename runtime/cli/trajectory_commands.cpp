@@ -219,9 +219,7 @@ Command add_verify_command(CLI::App& app) {
   add_allow_out_of_range_locks(*cmd, f->allow_out_of_range_locks);
   return {cmd, [f] {
             const nlohmann::ordered_json json = read_json_file(f->file);
-            if (json.is_object() && json.contains("format") && json["format"].is_string() &&
-                json["format"] == planner::kWalkFormat)
-              return verify_walk(json, *f);
+            if (planner::is_walk_document(json)) return verify_walk(json, *f);
             std::optional<Problem> trusted;
             if (!f->problem.empty()) trusted = read_problem_file(f->problem);
             const std::string dir = std::filesystem::path(f->file).parent_path().string();

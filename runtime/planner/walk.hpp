@@ -43,6 +43,15 @@ namespace safemotion::planner {
 
 inline constexpr const char* kWalkFormat = "safemotion-walk/1";
 
+/// True when DOC is a walk document: an object whose "format" is kWalkFormat. Any other JSON,
+/// a "format" of another type among them, is not (and is read as a trajectory document, whose
+/// reader says what is wrong with it).
+inline bool is_walk_document(const nlohmann::ordered_json& doc) {
+  if (!doc.is_object()) return false;
+  const auto format = doc.find("format");
+  return format != doc.end() && *format == kWalkFormat;
+}
+
 /// The headroom step 1 is solved again with when its mirror image fails on the other sole: every
 /// effort limit this fraction lower, the stance sole this much (metres) smaller on every side.
 /// Planning only: both steps are certified with the real limits and sole.

@@ -74,7 +74,7 @@ def trajectory_seeds():
     out = clear_seeds("trajectory")
     cases = ROOT / "tests/error/cases"
     files = sorted(cases.glob("*.json")) + sorted(ROOT.glob("tests/aot/*.json"))
-    files += sorted(ROOT.glob("models/**/*.json")) + sorted(FUZZ.glob("seeds/*.json"))
+    files += sorted(ROOT.glob("models/**/*.json"))
     for path in files:
         raw = path.read_bytes()
         if path.parent == cases:  # as they are: their model.urdf is relative to cases already
@@ -87,6 +87,10 @@ def trajectory_seeds():
             model["urdf"] = str(Path("../../..") / target.relative_to(ROOT)) if target.exists() else model["urdf"]
         text = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)
         (out / seed_name(path)).write_bytes(text.encode("utf-8", errors="surrogateescape"))
+    # A walk of two steps (its continuity is checked across them), from the valid trajectory.
+    step = json.loads((cases / "traj_valid.json").read_bytes())
+    walk = {"format": "safemotion-walk/1", "steps": [step, step]}
+    (out / "seed-walk-two-steps.json").write_text(json.dumps(walk, separators=(",", ":")))
 
 
 CSV_HEADER = ("seed,method,cost_function,status,converged,cost,iterations,solve_seconds,"
