@@ -46,6 +46,7 @@ add_subdirectory(multistart)
 # The subcommands of safeplan, one file each.
 add_library(safemotion_commands
   cli/problem_flags.cpp
+  cli/batch_flags.cpp
   cli/plan_command.cpp
   cli/trajectory_commands.cpp
   cli/experiment_command.cpp

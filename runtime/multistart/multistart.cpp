@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <set>
 #include <vector>
@@ -19,19 +20,6 @@ namespace safemotion::multistart {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// The child's side of a run: one plan() (the only place Ipopt is touched), as a CSV line.
-std::string run_one(Problem problem, std::uint64_t seed, const ModelWithKernels& mk,
-                    int dense_samples, const PlanRunner& plan) {
-  problem.seed = seed;
-  planner::PlanOptions options;
-  options.dense_samples = dense_samples;
-  const auto start = std::chrono::steady_clock::now();
-  const planner::PlanResult result = plan(problem, mk, options);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return csv_row(record_from_plan(problem, result, seconds));
-}
 
 // An exception's message as a status: one line of at most kLength bytes (cut at a character).
 std::string error_status(const std::string& what) {
@@ -64,7 +52,36 @@ Summary write_summary(const std::vector<RunRecord>& records, double resolution,
   return s;
 }
 
+// Rank 0's time per row from the other ranks, for the batch's last line (docs/MPI.md's scaling
+// estimate rests on it).
+std::string rank0_overhead_note(const RemoteWorkers* remote) {
+  if (!remote || remote->stats.replies == 0) return "";
+  char note[160];
+  std::snprintf(note, sizeof note,
+                "; rank 0 spent %.0f us of CPU a row from the %d other ranks (receive, parse, "
+                "append, progress)",
+                1e6 * remote->stats.seconds / static_cast<double>(remote->stats.replies),
+                remote->count());
+  return note;
+}
+
 }  // namespace
+
+// The worker's side of a run: one plan() (the only place Ipopt is touched), as a CSV line.
+Job multistart_job(const Problem& problem, const ModelWithKernels& mk, int dense_samples,
+                   const PlanRunner& plan) {
+  return [problem, &mk, dense_samples, plan](std::uint64_t seed) {
+    Problem p = problem;
+    p.seed = seed;
+    planner::PlanOptions options;
+    options.dense_samples = dense_samples;
+    const auto start = std::chrono::steady_clock::now();
+    const planner::PlanResult result = plan(p, mk, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return csv_row(record_from_plan(p, result, seconds));
+  };
+}
 
 std::string summary_base(const std::string& results) {
   const std::string suffix = ".csv";
@@ -160,9 +177,7 @@ int run_multistart(const Problem& problem, const ModelWithKernels& mk,
     keep(r);
   };
   PoolCallbacks callbacks;
-  callbacks.job = [&](std::uint64_t seed) {
-    return run_one(problem, seed, mk, options.dense_samples, plan);
-  };
+  callbacks.job = multistart_job(problem, mk, options.dense_samples, plan);
   callbacks.on_reply = [&](std::uint64_t, const std::string& line) {
     keep(parse_csv_row(line, "(a worker's reply)", 0));
   };
@@ -179,7 +194,7 @@ int run_multistart(const Problem& problem, const ModelWithKernels& mk,
   err.flush();
   int signal = 0;
   try {
-    signal = run_worker_pool(seeds, options.jobs, callbacks);
+    signal = run_worker_pool(seeds, options.jobs, callbacks, options.remote);
   } catch (...) {
     writer.remove_if_new_and_empty();
     throw;
@@ -191,7 +206,8 @@ int run_multistart(const Problem& problem, const ModelWithKernels& mk,
     return 128 + signal;
   }
   progress.done("all " + std::to_string(options.runs) + " runs are in " + options.results +
-                "; summary in " + summary_base(options.results) + ".summary.md and .json");
+                "; summary in " + summary_base(options.results) + ".summary.md and .json" +
+                rank0_overhead_note(options.remote));
   write_summary(records, options.resolution, settings, options.results, out);
   return 0;
 }

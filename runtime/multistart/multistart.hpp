@@ -8,6 +8,10 @@
 // a larger N extends it. A seed whose run crashed (the worker died) is the exception: a resume
 // runs it again, and the new line supersedes the crashed one. A run that throws (an exception
 // other than an input error) is recorded with status "error: <message>" and is not run again.
+//
+// With --mpi (docs/MPI.md) the same batch runs on MPI rank 0, the other ranks as remote workers
+// (MultistartOptions::remote) running multistart_job; the CSV, its rows and the summary are the
+// same.
 #pragma once
 
 #include <functional>
@@ -17,6 +21,8 @@
 #include <string>
 
 #include "runtime/kernels/model_kernels.hpp"
+#include "runtime/multistart/job_reply.hpp"
+#include "runtime/multistart/remote_workers.hpp"
 #include "runtime/planner/plan.hpp"
 #include "runtime/problem/problem.hpp"
 
@@ -25,9 +31,10 @@ namespace safemotion::multistart {
 struct MultistartOptions {
   std::string problem_file;  // as given, for the record
   long runs = 0;
-  int jobs = 1;
-  std::string results;       // the CSV
-  double resolution = 1e-3;  // relative, for the clusters
+  int jobs = 1;                     // worker processes (0: only the remote workers)
+  RemoteWorkers* remote = nullptr;  // the other MPI ranks (mpi_world.hpp), or none
+  std::string results;              // the CSV
+  double resolution = 1e-3;         // relative, for the clusters
   int dense_samples = 100000;
 };
 
@@ -40,6 +47,10 @@ nlohmann::ordered_json multistart_settings(const Problem& problem, const ModelWi
 /// What a worker runs for each seed: planner::plan (a test may pass another).
 using PlanRunner = std::function<planner::PlanResult(const Problem&, const ModelWithKernels&,
                                                      const planner::PlanOptions&)>;
+
+/// The job a worker runs for each seed: PLAN of PROBLEM with that seed, as its CSV row.
+Job multistart_job(const Problem& problem, const ModelWithKernels& mk, int dense_samples,
+                   const PlanRunner& plan = planner::plan);
 
 /// Runs the batch; progress on ERR (a bar when ERR_TERMINAL), the summary on OUT. Returns 0 when
 /// every run is in the CSV, 128 + the signal when interrupted (what it finished is kept).

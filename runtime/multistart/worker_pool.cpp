@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,6 +15,7 @@
 #include <optional>
 
 #include "frontend/errors.hpp"
+#include "runtime/multistart/job_reply.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::multistart {
@@ -63,7 +65,7 @@ bool read_exact(int fd, void* data, std::size_t size) {
   return true;
 }
 
-// A reply: kind 'R' (the job's result), 'U' (a UserError's message) or 'E' (another exception's).
+// A reply: its kind (JobReply), its length (4 bytes), its payload.
 bool write_frame(int fd, char kind, const std::string& payload) {
   std::string frame(5, kind);
   const std::uint32_t size = static_cast<std::uint32_t>(payload.size());
@@ -91,22 +93,15 @@ bool read_frame(int fd, char& kind, std::string& payload) {
   for (;;) {
     std::uint64_t seed = 0;
     if (!read_exact(seed_fd, &seed, sizeof seed)) ::_exit(0);
-    char kind = 'R';
-    std::string payload;
-    try {
-      payload = cb.job(seed);
-    } catch (const UserError& e) {
-      kind = 'U';
-      payload = e.what();
-    } catch (const std::exception& e) {
-      kind = 'E';
-      payload = e.what();
-    } catch (...) {
-      kind = 'E';
-      payload = "the job threw something that is not a std::exception";
-    }
-    if (!write_frame(reply_fd, kind, payload)) ::_exit(1);
+    const JobReply reply = run_job(cb.job, seed);
+    if (!write_frame(reply_fd, reply.kind, reply.payload)) ::_exit(1);
   }
+}
+
+double thread_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::string describe_status(int status) {
@@ -132,14 +127,20 @@ struct Worker {
 
 class Pool {
  public:
-  Pool(const std::vector<std::uint64_t>& seeds, int workers, const PoolCallbacks& cb)
-      : pending_(seeds.begin(), seeds.end()), workers_(workers), cb_(cb) {}
+  Pool(const std::vector<std::uint64_t>& seeds, int workers, const PoolCallbacks& cb,
+       RemoteWorkers* remote)
+      : pending_(seeds.begin(), seeds.end()),
+        workers_(workers),
+        cb_(cb),
+        remote_(remote),
+        remote_seeds_(remote ? remote->count() : 0) {}
   ~Pool() {
     for (Worker& w : workers_) stop(w, SIGKILL);
   }
 
   int run() {
     for (Worker& w : workers_) give(w);
+    for (int r = 0; r < static_cast<int>(remote_seeds_.size()); ++r) give_remote(r);
     for (;;) {
       if (g_signal) return g_signal;
       std::vector<pollfd> fds;
@@ -149,12 +150,15 @@ class Pool {
           fds.push_back({w.reply_fd, POLLIN, 0});
           owners.push_back(&w);
         }
-      if (fds.empty()) return 0;
-      const int ready = ::poll(fds.data(), fds.size(), 250);
+      if (fds.empty() && remote_busy_ == 0) return 0;
+      // Remote replies come as messages, not on a descriptor: look for them every millisecond
+      // (a rank waits that long at most for its next seed, against solves of a second).
+      const int ready = ::poll(fds.data(), fds.size(), remote_busy_ > 0 ? 1 : 250);
       if (ready < 0 && errno != EINTR)
         throw InternalError(std::string("multistart: poll failed: ") + std::strerror(errno));
       for (std::size_t i = 0; ready > 0 && i < fds.size(); ++i)
         if (fds[i].revents != 0) collect(*owners[i]);
+      if (remote_busy_ > 0) collect_remote();
       cb_.on_tick();
     }
   }
@@ -231,19 +235,56 @@ class Pool {
     stop(w, 0);
   }
 
+  // A reply for SEED, from a worker process or a remote one.
+  void dispatch(std::uint64_t seed, const JobReply& reply) {
+    if (reply.kind == JobReply::kUserError) throw UserError(reply.payload);
+    if (reply.kind == JobReply::kError)
+      cb_.on_error(seed, reply.payload);
+    else if (reply.kind == JobReply::kResult)
+      cb_.on_reply(seed, reply.payload);
+    else
+      throw InternalError("multistart: a worker's reply of unknown kind " +
+                          std::to_string(reply.kind));
+  }
+
+  // Gives remote worker R the next seed, or releases it when none is left.
+  void give_remote(int r) {
+    if (pending_.empty()) {
+      remote_->release(r);
+      return;
+    }
+    const std::uint64_t seed = pending_.front();
+    remote_->give(r, seed);
+    pending_.pop_front();
+    remote_seeds_[r] = seed;
+    ++remote_busy_;
+  }
+
+  // Every remote reply that has arrived, each timed (receiving it included) for Stats: in this
+  // thread's CPU time, which is what a row takes from rank 0 however loaded the machine is.
+  void collect_remote() {
+    for (;;) {
+      const double start = thread_seconds();
+      const std::optional<RemoteWorkers::Reply> reply = remote_->take_reply();
+      if (!reply) return;
+      std::optional<std::uint64_t>& seed = remote_seeds_.at(reply->worker);
+      if (!seed) throw InternalError("multistart: a reply from a remote worker given no seed");
+      const std::uint64_t done = *seed;
+      seed.reset();
+      --remote_busy_;
+      dispatch(done, reply->reply);
+      give_remote(reply->worker);
+      remote_->stats.replies += 1;
+      remote_->stats.seconds += thread_seconds() - start;
+    }
+  }
+
   void collect(Worker& w) {
     const std::uint64_t seed = *w.seed;
-    char kind = 0;
-    std::string payload;
-    if (read_frame(w.reply_fd, kind, payload)) {
+    JobReply reply;
+    if (read_frame(w.reply_fd, reply.kind, reply.payload)) {
       w.seed.reset();
-      if (kind == 'U') throw UserError(payload);
-      if (kind == 'E')
-        cb_.on_error(seed, payload);
-      else if (kind == 'R')
-        cb_.on_reply(seed, payload);
-      else
-        throw InternalError("multistart: a worker's reply of unknown kind " + std::to_string(kind));
+      dispatch(seed, reply);
     } else {
       const int status = stop(w, 0);
       if (g_signal) return;
@@ -259,15 +300,28 @@ class Pool {
   std::vector<Worker> workers_;
   const PoolCallbacks& cb_;
   std::map<std::uint64_t, int> retried_;
+  RemoteWorkers* remote_;
+  std::vector<std::optional<std::uint64_t>> remote_seeds_;  // what each remote worker runs
+  int remote_busy_ = 0;
 };
 
 }  // namespace
 
 int run_worker_pool(const std::vector<std::uint64_t>& seeds, int workers,
-                    const PoolCallbacks& callbacks) {
-  if (seeds.empty()) return 0;
+                    const PoolCallbacks& callbacks, RemoteWorkers* remote) {
+  const int remotes = remote ? remote->count() : 0;
+  if (seeds.empty()) {
+    for (int r = 0; r < remotes; ++r) remote->release(r);
+    return 0;
+  }
+  if (workers < 1 && remotes < 1)
+    throw InternalError("multistart: a pool with no worker, local or remote");
   const SignalGuard signals;
-  Pool pool(seeds, std::max(1, std::min<int>(workers, static_cast<int>(seeds.size()))), callbacks);
+  // No more workers of its own than there are seeds for them: the remote ones take theirs first.
+  const int seeds_left = static_cast<int>(seeds.size()) - std::min<int>(remotes, seeds.size());
+  const int own = remotes > 0 ? std::min(std::max(workers, 0), seeds_left)
+                              : std::max(1, std::min<int>(workers, static_cast<int>(seeds.size())));
+  Pool pool(seeds, own, callbacks, remote);
   return pool.run();
 }
 
