@@ -24,6 +24,7 @@ add_library(safemotion_runtime
   bound/constraints.cpp
   bound/trajectory_report.cpp
   problem/problem_file.cpp
+  problem/key_override.cpp
 )
 target_include_directories(safemotion_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(safemotion_runtime PUBLIC safemotion_interval safemotion_codegen nlohmann_json::nlohmann_json)

@@ -712,7 +712,7 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   return p;
 }
 
-Problem read_problem_file(const std::string& path) {
+YAML::Node read_problem_document(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     throw UserError(describe(path, "(file)", "a readable problem file", "a directory"));
@@ -741,7 +741,15 @@ Problem read_problem_file(const std::string& path) {
     throw UserError(describe(r.where(docs[1].Mark()), "(document)", "one YAML document",
                              std::to_string(docs.size()) + " documents"));
   }
-  return parse_problem(docs[0], path, fs::path(path).parent_path().string());
+  return docs[0];
+}
+
+Problem read_problem_file(const std::string& path) {
+  return parse_problem(read_problem_document(path), path, problem_base_dir(path));
+}
+
+std::string problem_base_dir(const std::string& path) {
+  return fs::path(path).parent_path().string();
 }
 
 }  // namespace safemotion

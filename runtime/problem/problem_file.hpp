@@ -88,4 +88,11 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
 /// Read, parse and validate a problem file (exactly one YAML document). Throws UserError.
 Problem read_problem_file(const std::string& path);
 
+/// The first half of read_problem_file: PATH's one YAML document, not yet validated (to change
+/// keys before parse_problem: key_override.hpp). Throws UserError naming PATH.
+YAML::Node read_problem_document(const std::string& path);
+
+/// The directory the model.urdf of the problem file PATH is relative to, for parse_problem.
+std::string problem_base_dir(const std::string& path);
+
 }  // namespace safemotion
