@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace safemotion::multistart {
 namespace {
@@ -26,9 +27,11 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
-Progress::Progress(std::ostream& out, bool terminal, long total, long already_done)
+Progress::Progress(std::ostream& out, bool terminal, long total, long already_done,
+                   std::string label)
     : out_(out),
       terminal_(terminal),
+      label_(std::move(label)),
       total_(total),
       already_(already_done),
       next_report_(already_done),
@@ -68,7 +71,7 @@ void Progress::draw(bool force) {
   } else {
     const bool due = already_ + done_ >= next_report_ || seconds_between(last_draw_, now) >= 30.0;
     if (!force && !due) return;
-    out_ << "multistart: " << line() << "\n" << std::flush;
+    out_ << label_ << ": " << line() << "\n" << std::flush;
     while (next_report_ <= already_ + done_) next_report_ += std::max(1L, total_ / 10);
     printed_ = done_;
   }
@@ -80,8 +83,8 @@ void Progress::done(const std::string& note) {
   if (terminal_)
     out_ << "\r\033[K" << line() << "\n";
   else if (printed_ != done_)
-    out_ << "multistart: " << line() << "\n";
-  out_ << "multistart: " << note << "\n" << std::flush;
+    out_ << label_ << ": " << line() << "\n";
+  out_ << label_ << ": " << note << "\n" << std::flush;
 }
 
 }  // namespace safemotion::multistart

@@ -12,8 +12,10 @@ namespace safemotion::multistart {
 
 class Progress {
  public:
-  /// TOTAL runs in the batch, of which ALREADY_DONE were done before this session.
-  Progress(std::ostream& out, bool terminal, long total, long already_done);
+  /// TOTAL runs in the batch, of which ALREADY_DONE were done before this session; LABEL starts
+  /// every line that is not a bar (the command's name).
+  Progress(std::ostream& out, bool terminal, long total, long already_done,
+           std::string label = "multistart");
   /// One more run finished (FAILED: it is a failure).
   void finished(bool failed);
   /// Redraws the bar when it is due (call it often).
@@ -27,6 +29,7 @@ class Progress {
 
   std::ostream& out_;
   bool terminal_;
+  std::string label_;
   long total_, already_, done_ = 0, failed_ = 0;
   long next_report_, printed_ = -1;  // non-terminal: the next line's count, the last shown
   std::chrono::steady_clock::time_point start_, last_draw_;

@@ -17,7 +17,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const std::string kHint = "results files are written by safeplan multistart; choose another -o";
+std::string choose_another(const ResultsLayout& layout) {
+  return std::string("results files are written by ") + layout.command + "; choose another -o";
+}
 
 [[noreturn]] void fail_io(const std::string& path, const std::string& what) {
   throw UserError(describe(path, "(file)", "a readable and writable results file",
@@ -36,10 +38,13 @@ std::string read_all(int fd, const std::string& path) {
   }
 }
 
-ResultsContent parse_results(const std::string& text, const std::string& path) {
+ResultsContent parse_results(const std::string& text, const std::string& path,
+                             const ResultsLayout& layout) {
   ResultsContent c;
-  const std::string prefix = std::string("# ") + kResultsFormat + " ";
-  std::map<std::uint64_t, std::size_t> row_of_seed;  // index in c.records
+  const std::string prefix = std::string("# ") + layout.format + " ";
+  const std::string hint = choose_another(layout);
+  const std::string header = results_header(layout);
+  std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> row_of_run;  // in c.records
   std::size_t at = 0;
   for (long line_number = 1;; ++line_number) {
     const std::size_t end = text.find('\n', at);
@@ -48,7 +53,7 @@ ResultsContent parse_results(const std::string& text, const std::string& path) {
       if (line_number <= 2)
         throw UserError(describe(path, "line " + std::to_string(line_number),
                                  "the settings line and the column header of a results file",
-                                 "the end of the file", kHint));
+                                 "the end of the file", hint));
       return c;
     }
     const std::string line = text.substr(at, end - at);
@@ -57,30 +62,33 @@ ResultsContent parse_results(const std::string& text, const std::string& path) {
     if (line_number == 1) {
       if (line.compare(0, prefix.size(), prefix) != 0)
         throw UserError(describe(path, "line 1", "'" + prefix + "{settings}'",
-                                 "'" + line.substr(0, 60) + "'", kHint));
+                                 "'" + line.substr(0, 60) + "'", hint));
       c.settings = Json::parse(line.substr(prefix.size()), nullptr, false);
       if (!c.settings.is_object())
         throw UserError(describe(path, "line 1",
                                  "the settings as a JSON object after '" + prefix + "'",
-                                 "'" + line.substr(prefix.size(), 60) + "'", kHint));
+                                 "'" + line.substr(prefix.size(), 60) + "'", hint));
     } else if (line_number == 2) {
-      if (line != csv_header())
+      if (line != header)
         throw UserError(
-            describe(path, "line 2", "the column header '" + csv_header() + "'", "'" + line + "'",
+            describe(path, "line 2", "the column header '" + header + "'", "'" + line + "'",
                      "the file was written by another version of safeplan; choose another -o"));
     } else if (!line.empty() && line[0] != '#') {
-      RunRecord r = parse_csv_row(line, path, line_number);
-      const auto [it, first] = row_of_seed.emplace(r.seed, c.records.size());
+      RunRecord r = parse_results_row(line, layout, path, line_number);
+      const auto [it, first] = row_of_run.emplace(std::pair(r.point, r.seed), c.records.size());
       if (first) {
         c.records.push_back(std::move(r));
       } else if (c.records[it->second].crashed()) {
         c.records[it->second] = std::move(r);  // a resume ran the crashed seed again
         ++c.superseded;
       } else {
-        throw UserError(describe(path, "line " + std::to_string(line_number),
-                                 "each seed once (again only after a crashed run)",
-                                 "seed " + std::to_string(r.seed) + " again",
-                                 "remove one of its lines"));
+        throw UserError(describe(
+            path, "line " + std::to_string(line_number),
+            std::string(layout.point_column ? "each point and seed" : "each seed") +
+                " once (again only after a crashed run)",
+            (layout.point_column ? "point " + std::to_string(r.point) + ", " : std::string()) +
+                "seed " + std::to_string(r.seed) + " again",
+            "remove one of its lines"));
       }
     }
   }
@@ -98,7 +106,33 @@ void flatten(const Json& j, const std::string& prefix, std::map<std::string, std
 
 }  // namespace
 
-ResultsContent read_results(const std::string& path) {
+std::string results_header(const ResultsLayout& layout) {
+  return (layout.point_column ? "point," : "") + csv_header();
+}
+
+std::string results_row(const RunRecord& record, const ResultsLayout& layout) {
+  return (layout.point_column ? std::to_string(record.point) + "," : "") + csv_row(record);
+}
+
+RunRecord parse_results_row(const std::string& line, const ResultsLayout& layout,
+                            const std::string& file, long line_number) {
+  if (!layout.point_column) return parse_csv_row(line, file, line_number);
+  // The point is a plain number, never quoted: the row's first comma ends it.
+  const std::size_t comma = line.find(',');
+  const std::string point = line.substr(0, comma);
+  const bool number = !point.empty() && point.size() < 20 &&
+                      point.find_first_not_of("0123456789") == std::string::npos;
+  if (comma == std::string::npos || !number)
+    throw UserError(describe(file, "line " + std::to_string(line_number) + ", column point",
+                             "a grid point's index", "'" + point + "'",
+                             std::string("results files are written by ") + layout.command +
+                                 "; remove the line to have its run done again"));
+  RunRecord r = parse_csv_row(line.substr(comma + 1), file, line_number);
+  r.point = std::stoull(point);
+  return r;
+}
+
+ResultsContent read_results(const std::string& path, const ResultsLayout& layout) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) fail_io(path, "cannot open it");
   std::string text;
@@ -109,7 +143,7 @@ ResultsContent read_results(const std::string& path) {
     throw;
   }
   ::close(fd);
-  return parse_results(text, path);
+  return parse_results(text, path, layout);
 }
 
 void check_settings(const Json& found, const Json& wanted, const std::string& path) {
@@ -136,12 +170,14 @@ void check_settings(const Json& found, const Json& wanted, const std::string& pa
         differences, "give the flags the file was made with, or choose another -o"));
 }
 
-ResultsWriter::ResultsWriter(const std::string& path, const Json& settings) : path_(path) {
+ResultsWriter::ResultsWriter(const std::string& path, const Json& settings,
+                             const ResultsLayout& layout)
+    : path_(path), layout_(layout) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) {
     if (errno != ENOENT) fail_io(path, "cannot inspect it");
-    write_file_atomically(path, std::string("# ") + kResultsFormat + " " + settings.dump() + "\n" +
-                                    csv_header() + "\n");
+    write_file_atomically(path, std::string("# ") + layout.format + " " + settings.dump() + "\n" +
+                                    results_header(layout) + "\n");
     created_ = true;
   }
   fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
@@ -149,9 +185,9 @@ ResultsWriter::ResultsWriter(const std::string& path, const Json& settings) : pa
   try {
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
       throw UserError(describe(path, "(file)", "a results file no other process is writing",
-                               "one locked by another safeplan multistart",
+                               std::string("one locked by another ") + layout.command,
                                "wait for it to finish, or choose another -o"));
-    existing_ = parse_results(read_all(fd_, path), path);
+    existing_ = parse_results(read_all(fd_, path), path, layout);
     check_settings(existing_.settings, settings, path);
     if (existing_.discarded_partial_line &&
         ::ftruncate(fd_, static_cast<off_t>(existing_.complete_bytes)) != 0)
@@ -168,7 +204,7 @@ ResultsWriter::~ResultsWriter() {
 }
 
 void ResultsWriter::append(const RunRecord& record) {
-  const std::string line = csv_row(record) + "\n";
+  const std::string line = results_row(record, layout_) + "\n";
   if (!write_all(fd_, line.data(), line.size())) fail_io(path_, "cannot append a run");
   ++appended_;
 }

@@ -10,6 +10,10 @@
 // (pandas: comment='#'). A last line without its newline is what an interrupted write leaves: it is
 // discarded (and cut off before the file is appended to). Anything else malformed is a user error
 // naming the line.
+//
+// `safeplan sweep` writes the same file for a grid of problems (sweep.hpp): its tag is
+// safemotion-sweep/1 and every row starts with a `point` column, the grid point's index, so a
+// run is a point and a seed.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -22,16 +26,35 @@ namespace safemotion::multistart {
 
 inline constexpr const char* kResultsFormat = "safemotion-multistart/1";
 
+/// Whose runs a results file holds.
+struct ResultsLayout {
+  const char* format;   // the tag on line 1
+  const char* command;  // the command that writes it, for hints
+  bool point_column;    // every row starts with its grid point
+};
+inline constexpr ResultsLayout kMultistartResults{kResultsFormat, "safeplan multistart", false};
+inline constexpr ResultsLayout kSweepResults{"safemotion-sweep/1", "safeplan sweep", true};
+
+/// The column header of LAYOUT's rows (no newline).
+std::string results_header(const ResultsLayout& layout);
+/// RECORD as one row of LAYOUT (no newline): csv_row, after its point for a sweep.
+std::string results_row(const RunRecord& record, const ResultsLayout& layout);
+/// Parses one row of LAYOUT; throws UserError naming FILE and the line on malformed content.
+RunRecord parse_results_row(const std::string& line, const ResultsLayout& layout,
+                            const std::string& file, long line_number);
+
 struct ResultsContent {
   nlohmann::ordered_json settings;  // from the first line
-  std::vector<RunRecord> records;   // one per seed, its latest line; in order of first lines
+  std::vector<RunRecord> records;   // one per seed (per point and seed in a sweep), its latest
+                                    // line; in order of first lines
   long superseded = 0;              // crashed lines a later line of the same seed replaces
   std::size_t complete_bytes = 0;   // up to the end of the last complete line
   bool discarded_partial_line = false;
 };
 
 /// Reads a results file; throws UserError naming PATH when it is not one or is malformed.
-ResultsContent read_results(const std::string& path);
+ResultsContent read_results(const std::string& path,
+                            const ResultsLayout& layout = kMultistartResults);
 
 /// Throws UserError (exit 2) naming PATH and every setting that differs between the file's
 /// settings FOUND and the command's WANTED; "problem_file" is not compared (the same problem may
@@ -44,7 +67,8 @@ class ResultsWriter {
  public:
   /// Creates PATH with the header for SETTINGS when it does not exist; otherwise reads it,
   /// checks its settings against SETTINGS and cuts off a partial last line.
-  ResultsWriter(const std::string& path, const nlohmann::ordered_json& settings);
+  ResultsWriter(const std::string& path, const nlohmann::ordered_json& settings,
+                const ResultsLayout& layout = kMultistartResults);
   ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
@@ -61,6 +85,7 @@ class ResultsWriter {
 
  private:
   std::string path_;
+  ResultsLayout layout_;
   int fd_ = -1;
   bool created_ = false;
   long appended_ = 0;

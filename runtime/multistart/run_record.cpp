@@ -21,9 +21,11 @@ std::string number(double v, int digits) {
   return buf;
 }
 
+}  // namespace
+
 // RFC 4180: a field with a comma or quote is quoted, its quotes doubled. Line breaks and other
 // control characters (a solver message may hold some) become spaces: one run, one line.
-std::string quoted(const std::string& field) {
+std::string csv_field(const std::string& field) {
   std::string text = field;
   for (char& c : text)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
@@ -32,6 +34,8 @@ std::string quoted(const std::string& field) {
   for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
+
+namespace {
 
 // The fields of LINE, or nullopt when a quoted field is not closed properly.
 std::optional<std::vector<std::string>> split_fields(const std::string& line) {
@@ -69,8 +73,8 @@ struct RowReader {
                          const std::string& got) const {
     throw UserError(describe(file, "line " + std::to_string(line) + ", column " + column, expected,
                              "'" + got + "'",
-                             "a results file is written by safeplan multistart; remove the line "
-                             "to have its run done again"));
+                             "results files are written by safeplan multistart and sweep; remove "
+                             "the line to have its run done again"));
   }
   double real(const std::string& column, const std::string& text) const {
     char* end = nullptr;
@@ -154,7 +158,7 @@ std::string csv_row(const RunRecord& r) {
       r.worst_constraint,
   };
   std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + quoted(fields[i]);
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + csv_field(fields[i]);
   return line;
 }
 

@@ -31,6 +31,7 @@
 namespace safemotion::multistart {
 
 struct RunRecord {
+  std::uint64_t point = 0;  // safeplan sweep: the grid point's index (results_file.hpp); else 0
   std::uint64_t seed = 0;
   std::string method, cost_function, status;
   bool solver_converged = false;
@@ -63,5 +64,9 @@ std::string csv_header();
 std::string csv_row(const RunRecord& record);
 /// Parses one CSV line; throws UserError naming FILE and the line on malformed content.
 RunRecord parse_csv_row(const std::string& line, const std::string& file, long line_number);
+
+/// FIELD as one CSV field: quoted when it holds a comma or a quote (RFC 4180), control
+/// characters as spaces.
+std::string csv_field(const std::string& field);
 
 }  // namespace safemotion::multistart

@@ -312,6 +312,13 @@ void write_plan(const std::string& path, const PlanResult& result) {
   write_document(path, *result.document);
 }
 
+std::string plan_file_text(const std::string& path, const PlanResult& result) {
+  if (!result.document)
+    throw UserError(
+        describe(path, "(file)", "a trajectory to write", "none (" + result.status + ")"));
+  return trajectory_file_text(with_urdf_relative_to(path, *result.document));
+}
+
 std::string failed_plan_path(const std::string& path) {
   const std::string suffix = ".json";
   if (path.size() > suffix.size() &&

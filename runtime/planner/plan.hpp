@@ -96,6 +96,10 @@ TrajectoryDocument with_urdf_relative_to(const std::string& path, TrajectoryDocu
 /// directory. Throws UserError when there is no document or it cannot be written.
 void write_plan(const std::string& path, const PlanResult& result);
 
+/// What write_plan writes to PATH, as text (for a process that hands the file to another to
+/// write: safeplan sweep's workers).
+std::string plan_file_text(const std::string& path, const PlanResult& result);
+
 /// Where a failed solve's best point goes for the output path PATH: TRAJ.json -> TRAJ.failed.json
 /// (PATH.failed.json when PATH does not end in .json).
 std::string failed_plan_path(const std::string& path);

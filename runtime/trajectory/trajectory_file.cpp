@@ -375,8 +375,12 @@ Json to_json(const TrajectoryDocument& doc) {
   return out;
 }
 
+std::string trajectory_file_text(const TrajectoryDocument& doc) {
+  return to_json(doc).dump(2) + "\n";
+}
+
 void write_trajectory_file(const std::string& path, const TrajectoryDocument& doc) {
-  write_file_atomically(path, to_json(doc).dump(2) + "\n");
+  write_file_atomically(path, trajectory_file_text(doc));
 }
 
 }  // namespace safemotion

@@ -85,4 +85,7 @@ nlohmann::ordered_json to_json(const TrajectoryDocument& doc);
 /// Write atomically (never a partial file). Throws UserError when the file cannot be written.
 void write_trajectory_file(const std::string& path, const TrajectoryDocument& doc);
 
+/// The text write_trajectory_file writes.
+std::string trajectory_file_text(const TrajectoryDocument& doc);
+
 }  // namespace safemotion
