@@ -52,6 +52,7 @@ add_library(safemotion_commands
   cli/trajectory_commands.cpp
   cli/experiment_command.cpp
   cli/multistart_command.cpp
+  cli/sweep_command.cpp
   cli/figure_commands.cpp
 )
 target_link_libraries(safemotion_commands PUBLIC safemotion_planner safemotion_multistart

@@ -19,5 +19,6 @@ Command add_eval_command(CLI::App& app);
 Command add_bound_command(CLI::App& app);
 Command add_experiment_command(CLI::App& app);
 Command add_multistart_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
 
 }  // namespace safemotion

@@ -47,8 +47,9 @@ void add_allow_out_of_range_locks(CLI::App& command, bool& allow) {
                    "robot cannot take); refused otherwise");
 }
 
-Problem ProblemFlags::read() const {
-  Problem p = read_problem_file(problem_file);
+Problem ProblemFlags::read() const { return apply(read_problem_file(problem_file)); }
+
+Problem ProblemFlags::apply(Problem p) const {
   Discretisation& d = p.discretisation;
   if (!method.empty()) d.method = method == "safe" ? MethodKind::Safe : MethodKind::Classical;
   if (!cost.empty()) p.cost = cost == "time" ? CostKind::Time : CostKind::Energy;

@@ -26,6 +26,8 @@ struct ProblemFlags {
   void add_to(CLI::App& command);
   /// Reads the problem file and applies the flags given on the command line.
   Problem read() const;
+  /// Applies the flags given on the command line to P (read from the problem file).
+  Problem apply(Problem p) const;
 };
 
 /// --allow-out-of-range-locks on COMMAND (also on the commands that read a trajectory file): a

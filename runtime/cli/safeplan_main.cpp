@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       add_plan_command(app),  add_verify_command(app),     add_eval_command(app),
       add_bound_command(app), add_experiment_command(app), add_multistart_command(app),
+      add_sweep_command(app),
   };
   if (int code = parse_command_line(app, argc, argv); code >= 0) return code;
   return run_guarded("safeplan", [&] {

@@ -9,6 +9,9 @@ add_library(safemotion_multistart
   progress.cpp
   summary.cpp
   multistart.cpp
+  sweep_grid.cpp
+  sweep_library.cpp
+  sweep.cpp
 )
 target_link_libraries(safemotion_multistart PUBLIC safemotion_planner)
 

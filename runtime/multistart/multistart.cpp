@@ -21,7 +21,20 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// An exception's message as a status: one line of at most kLength bytes (cut at a character).
+Summary write_summary(const std::vector<RunRecord>& records, double resolution,
+                      const Json& settings, const std::string& results, std::ostream& out) {
+  const Summary s = summarise(records, resolution);
+  const std::string md = summary_markdown(s, settings);
+  const std::string base = summary_base(results);
+  write_file_atomically(base + ".summary.md", md);
+  write_file_atomically(base + ".summary.json", summary_json(s, settings, results).dump(2) + "\n");
+  out << md << std::flush;
+  return s;
+}
+
+}  // namespace
+
+// One line of at most kLength bytes, cut at a character.
 std::string error_status(const std::string& what) {
   constexpr std::size_t kLength = 120;
   std::string text;
@@ -41,17 +54,6 @@ std::string error_status(const std::string& what) {
   return "error: " + (text.empty() ? std::string("(no message)") : text);
 }
 
-Summary write_summary(const std::vector<RunRecord>& records, double resolution,
-                      const Json& settings, const std::string& results, std::ostream& out) {
-  const Summary s = summarise(records, resolution);
-  const std::string md = summary_markdown(s, settings);
-  const std::string base = summary_base(results);
-  write_file_atomically(base + ".summary.md", md);
-  write_file_atomically(base + ".summary.json", summary_json(s, settings, results).dump(2) + "\n");
-  out << md << std::flush;
-  return s;
-}
-
 // Rank 0's time per row from the other ranks, for the batch's last line (docs/MPI.md's scaling
 // estimate rests on it).
 std::string rank0_overhead_note(const RemoteWorkers* remote) {
@@ -64,8 +66,6 @@ std::string rank0_overhead_note(const RemoteWorkers* remote) {
                 remote->count());
   return note;
 }
-
-}  // namespace
 
 // The worker's side of a run: one plan() (the only place Ipopt is touched), as a CSV line.
 Job multistart_job(const Problem& problem, const ModelWithKernels& mk, int dense_samples,

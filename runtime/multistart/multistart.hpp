@@ -52,6 +52,14 @@ using PlanRunner = std::function<planner::PlanResult(const Problem&, const Model
 Job multistart_job(const Problem& problem, const ModelWithKernels& mk, int dense_samples,
                    const PlanRunner& plan = planner::plan);
 
+/// An exception's message as a run's status: "error: " and the message on one line, cut to 120
+/// bytes.
+std::string error_status(const std::string& what);
+
+/// For a batch's last line: "; rank 0 spent N us of CPU a row ..." (its time per row from the
+/// remote workers), or "" without them.
+std::string rank0_overhead_note(const RemoteWorkers* remote);
+
 /// Runs the batch; progress on ERR (a bar when ERR_TERMINAL), the summary on OUT. Returns 0 when
 /// every run is in the CSV, 128 + the signal when interrupted (what it finished is kept).
 int run_multistart(const Problem& problem, const ModelWithKernels& mk,
