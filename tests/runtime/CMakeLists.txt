@@ -15,6 +15,7 @@ add_executable(test_runtime
   trajectory/test_trajectory_file.cpp
   kernels/test_model_kernels.cpp
   problem/test_problem_file.cpp
+  problem/test_key_override.cpp
 )
 target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR} ${MPFR_INCLUDE_DIR})
 target_link_libraries(test_runtime PRIVATE safemotion_shipped ${MPFR_LIBRARY} ${GMP_LIBRARY}
