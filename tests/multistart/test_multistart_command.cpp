@@ -2,11 +2,7 @@
 // workers): the CSV and the summary of a safe batch (16 sub-intervals instead of 128, to keep it
 // to seconds), resuming a cut file and an interrupted classical batch (Ctrl-C, kill -9) so that
 // only the missing seeds run, and other settings on the same file rejected.
-#include <dirent.h>
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
@@ -15,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "batch_process.hpp"
 #include "runtime/multistart/results_file.hpp"
 #include "temp_dir.hpp"
 
@@ -25,48 +22,8 @@ using Json = nlohmann::ordered_json;
 
 const std::string kProblem = std::string(SAFEMOTION_SOURCE_DIR) + "/models/hoap3/step5cm.yaml";
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// Starts safeplan ARGS with stdout and stderr to OUT and ERR, in a process group of its own (as
-// a shell's job: Ctrl-C signals the whole group).
-pid_t start_safeplan(const std::vector<std::string>& args, const std::string& out,
-                     const std::string& err) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(o, 1);
-    ::dup2(e, 2);
-    std::vector<char*> argv = {const_cast<char*>(SAFEPLAN_BINARY)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(SAFEPLAN_BINARY, argv.data());
-    ::_exit(127);
-  }
-  if (pid > 0) ::setpgid(pid, pid);  // either side may run first
-  return pid;
-}
-
-// The exit code, or 128 + the signal.
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
 Outcome safeplan(const TempDir& dir, const std::vector<std::string>& args) {
-  const std::string out = dir.path + "/stdout", err = dir.path + "/stderr";
-  const int code = wait_for(start_safeplan(args, out, err));
-  return {code, file_text(out), file_text(err)};
+  return multistart::safeplan(dir.path, args);
 }
 
 // A quick safe batch: 16 sub-intervals per interval instead of 128, the dense check on 2,000
@@ -80,39 +37,10 @@ std::vector<std::string> batch(const std::string& csv, int runs,
   return args;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t at = 0;
-  for (std::size_t end; (end = text.find('\n', at)) != std::string::npos; at = end + 1)
-    lines.push_back(text.substr(at, end - at));
-  return lines;
-}
-
 std::map<std::uint64_t, RunRecord> by_seed(const std::string& csv) {
   std::map<std::uint64_t, RunRecord> m;
   for (const RunRecord& r : read_results(csv).records) m[r.seed] = r;
   return m;
-}
-
-// Processes whose command line names DIR (the batch's workers are copies of safeplan).
-int processes_naming(const std::string& dir) {
-  int n = 0;
-  DIR* proc = ::opendir("/proc");
-  while (dirent* e = proc ? ::readdir(proc) : nullptr) {
-    if (e->d_name[0] < '0' || e->d_name[0] > '9') continue;
-    std::string cmdline = file_text(std::string("/proc/") + e->d_name + "/cmdline");
-    for (char& c : cmdline) c = c ? c : ' ';
-    if (cmdline.find(dir) != std::string::npos) ++n;
-  }
-  if (proc) ::closedir(proc);
-  return n;
-}
-
-// Waits (up to a minute) until CSV holds at least ROWS runs.
-void wait_for_rows(const std::string& csv, std::size_t rows) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (lines_of(file_text(csv)).size() < rows + 2 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
 }
 
 TEST(MultistartCommand, WritesTheCsvAndTheSummaryThenResumesACutFile) {
@@ -225,10 +153,7 @@ TEST(MultistartCommand, AnInterruptedBatchKeepsItsRunsAndResumes) {
   wait_for_rows(csv, kept + 1);
   ::kill(pid, SIGKILL);
   EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (processes_naming(dir.path) > 0 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  EXPECT_EQ(processes_naming(dir.path), 0);
+  EXPECT_EQ(wait_until_none_names(dir.path), 0);
   const std::string after_kill = file_text(csv);
   EXPECT_EQ(after_kill.substr(0, after_interrupt.size()), after_interrupt);
   const std::size_t kept_after_kill = lines_of(after_kill).size() - 2;
@@ -264,6 +189,23 @@ TEST(MultistartCommand, BadUsageIsExit2AndWritesNothing) {
   EXPECT_NE(other.err.find("line 1"), std::string::npos) << other.err;
   EXPECT_EQ(file_text(dir.path + "/other.csv"), "a,b\n1,2\n");
   EXPECT_FALSE(std::ifstream(csv).good());
+  const Outcome summary_mpi =
+      safeplan(dir, {"multistart", "--summary-only", "--mpi", "-o", dir.path + "/other.csv"});
+  EXPECT_EQ(summary_mpi.code, 2);
+  EXPECT_NE(summary_mpi.err.find("takes no --mpi"), std::string::npos) << summary_mpi.err;
+}
+
+// Built without MPI, --mpi says how to get it (with MPI, tests/multistart/test_mpi_batches.cpp
+// runs it under mpirun).
+TEST(MultistartCommand, MpiWithoutMpiSaysHowToGetIt) {
+  if (SAFEMOTION_HAVE_MPI) GTEST_SKIP() << "built with MPI";
+  const TempDir dir;
+  const Outcome o = safeplan(dir, batch(dir.path + "/r.csv", 2, {"--mpi"}));
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("rebuild with libopenmpi-dev installed (scripts/install-deps)"),
+            std::string::npos)
+      << o.err;
+  EXPECT_FALSE(std::ifstream(dir.path + "/r.csv").good());
 }
 
 }  // namespace

@@ -173,6 +173,42 @@ TEST(ResultsFile, ACrashedRowIsSupersededByALaterRowOfItsSeed) {
             std::string::npos);
 }
 
+TEST(ResultsFile, ASweepsRowsStartWithTheirPointAndARunIsAPointAndASeed) {
+  const TempDir dir;
+  const std::string path = dir.path + "/runs.csv";
+  const Json settings = {{"method", "classical"}};
+  RunRecord r = sample_record(1);
+  r.point = 12;
+  EXPECT_EQ(results_row(r, kSweepResults), "12," + csv_row(r));
+  expect_same(parse_results_row(results_row(r, kSweepResults), kSweepResults, "x", 1), r);
+  EXPECT_EQ(parse_results_row(results_row(r, kSweepResults), kSweepResults, "x", 1).point, 12u);
+  {
+    ResultsWriter w(path, settings, kSweepResults);
+    RunRecord other_point = sample_record(1);  // the same seed at another point: another run
+    other_point.point = 3;
+    w.append(r);
+    w.append(other_point);
+  }
+  const ResultsContent c = read_results(path, kSweepResults);
+  EXPECT_EQ(file_text(path).rfind("# safemotion-sweep/1 ", 0), 0u);
+  EXPECT_NE(file_text(path).find("\npoint,seed,method,"), std::string::npos);
+  ASSERT_EQ(c.records.size(), 2u);
+  EXPECT_EQ(c.records[0].point, 12u);
+  EXPECT_EQ(c.records[1].point, 3u);
+  // Not a multistart's file, nor the other way round; a point that is not a number is named.
+  EXPECT_NE(user_error([&] { read_results(path); }).find("line 1"), std::string::npos);
+  write_text(path, std::string("# safemotion-sweep/1 {}\n") + results_header(kSweepResults) +
+                       "\nx," + csv_row(sample_record(1)) + "\n");
+  EXPECT_NE(user_error([&] { read_results(path, kSweepResults); }).find("line 3, column point"),
+            std::string::npos);
+  write_text(path, std::string("# safemotion-sweep/1 {}\n") + results_header(kSweepResults) + "\n" +
+                       results_row(r, kSweepResults) + "\n" + results_row(r, kSweepResults) + "\n");
+  EXPECT_NE(user_error([&] {
+              read_results(path, kSweepResults);
+            }).find("expected each point and seed once"),
+            std::string::npos);
+}
+
 TEST(ResultsFile, DifferentSettingsAreNamed) {
   const Json found = {{"method", "safe"}, {"discretisation", {{"splits", 128}, {"grid", 15}}}};
   const Json wanted = {{"method", "classical"}, {"discretisation", {{"splits", 64}, {"grid", 15}}}};

@@ -2,7 +2,8 @@
 // that dies is reported and replaced (one killed from outside is retried once), an input error
 // ends the pool while another exception is only its seed's error, workers are reaped even when
 // the parent ignored SIGCHLD and do not hold the parent's own descriptors, and a signal stops it
-// with no worker left behind.
+// with no worker left behind. Remote workers (as MPI ranks are) share the seeds with the worker
+// processes, or run them all, and are each released once.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -20,9 +21,12 @@
 #include "frontend/errors.hpp"
 #include "runtime/multistart/worker_pool.hpp"
 #include "temp_dir.hpp"
+#include "tests/user_error.hpp"
 
 namespace safemotion::multistart {
 namespace {
+
+using safemotion::test_support::user_error;
 
 std::vector<std::uint64_t> seeds(std::uint64_t first, int count) {
   std::vector<std::uint64_t> s(static_cast<std::size_t>(count));
@@ -211,6 +215,93 @@ TEST(WorkerPool, WorkersDoNotHoldTheParentsOwnDescriptors) {
             (std::map<std::uint64_t, std::string>{{1, "closed"}, {2, "closed"}, {3, "closed"}}));
   EXPECT_EQ(::fcntl(kept, F_GETFD), FD_CLOEXEC);  // still open in the parent
   ::close(kept);
+  expect_no_children();
+}
+
+// Remote workers that answer in this process, at the pool's next look: what MPI ranks are to it.
+class InProcessRemotes : public RemoteWorkers {
+ public:
+  InProcessRemotes(int count, Job job) : seeds_(count), released(count, 0), job_(std::move(job)) {}
+  int count() const override { return static_cast<int>(seeds_.size()); }
+  void give(int w, std::uint64_t seed) override {
+    EXPECT_FALSE(seeds_.at(w)) << "remote " << w << " given a second seed";
+    EXPECT_EQ(released.at(w), 0) << "remote " << w << " given a seed after its release";
+    seeds_[w] = seed;
+  }
+  void release(int w) override {
+    EXPECT_FALSE(seeds_.at(w)) << "remote " << w << " released while running";
+    ++released.at(w);
+  }
+  std::optional<Reply> take_reply() override {
+    for (int w = 0; w < count(); ++w)
+      if (seeds_[w]) {
+        const std::uint64_t seed = *seeds_[w];
+        seeds_[w].reset();
+        ++answered;
+        return Reply{w, run_job(job_, seed)};
+      }
+    return std::nullopt;
+  }
+
+  std::vector<std::optional<std::uint64_t>> seeds_;
+  std::vector<int> released;
+  long answered = 0;
+
+ private:
+  Job job_;
+};
+
+TEST(WorkerPool, RemoteWorkersShareTheSeedsWithTheWorkerProcesses) {
+  const Job job = [](std::uint64_t seed) {
+    if (seed % 2 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return std::to_string(seed) + " from " + std::to_string(::getpid());
+  };
+  for (int own : {0, 1}) {
+    std::map<std::uint64_t, std::string> replies;
+    PoolCallbacks cb;
+    cb.job = job;
+    cb.on_reply = [&](std::uint64_t seed, const std::string& reply) {
+      EXPECT_TRUE(replies.emplace(seed, reply).second) << "seed " << seed << " twice";
+    };
+    cb.on_crash = [](std::uint64_t seed, const std::string& what) {
+      ADD_FAILURE() << "seed " << seed << ": " << what;
+    };
+    cb.on_tick = [] {};
+    InProcessRemotes remotes(2, job);
+    EXPECT_EQ(run_worker_pool(seeds(1, 12), own, cb, &remotes), 0);
+    ASSERT_EQ(replies.size(), 12u) << own << " worker processes";
+    const std::string here = " from " + std::to_string(::getpid());
+    long remote_replies = 0;
+    for (const auto& [seed, reply] : replies) {
+      EXPECT_EQ(reply.substr(0, reply.find(' ')), std::to_string(seed));
+      remote_replies += reply.find(here) != std::string::npos;
+    }
+    EXPECT_EQ(remote_replies, remotes.answered);
+    EXPECT_EQ(remotes.stats.replies, remotes.answered);
+    if (own == 0) EXPECT_EQ(remotes.answered, 12);
+    EXPECT_GE(remotes.answered, 2);
+    EXPECT_EQ(remotes.released, (std::vector<int>{1, 1}));
+    expect_no_children();
+  }
+}
+
+TEST(WorkerPool, ARemoteWorkersUserErrorEndsThePool) {
+  const Job job = [](std::uint64_t seed) -> std::string {
+    if (seed == 2) throw UserError("problem.yaml: zmp.y: expected nothing, got a range (rank 1)");
+    return "ok";
+  };
+  PoolCallbacks cb;
+  cb.job = job;
+  cb.on_reply = [](std::uint64_t, const std::string&) {};
+  cb.on_crash = [](std::uint64_t, const std::string&) {};
+  cb.on_tick = [] {};
+  InProcessRemotes remotes(3, job);
+  EXPECT_EQ(user_error([&] { run_worker_pool(seeds(1, 6), 0, cb, &remotes); }),
+            "problem.yaml: zmp.y: expected nothing, got a range (rank 1)");
+  // Nothing to run: every remote worker is released at once.
+  InProcessRemotes idle(2, job);
+  EXPECT_EQ(run_worker_pool({}, 1, cb, &idle), 0);
+  EXPECT_EQ(idle.released, (std::vector<int>{1, 1}));
   expect_no_children();
 }
 
