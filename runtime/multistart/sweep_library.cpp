@@ -140,8 +140,10 @@ void Library::write_index(const std::vector<SweepAxis>& axes,
 std::string Library::table(const std::vector<SweepAxis>& axes,
                            const std::vector<SweepPoint>& points, long runs_per_point) const {
   constexpr std::size_t kRows = 100;
-  std::string md = "## Sweep: " + std::to_string(points_.size()) + " points, " +
-                   std::to_string(runs_per_point) + " runs each\n\n| point |";
+  std::string md = "## Sweep: " + std::to_string(points_.size()) +
+                   (points_.size() == 1 ? " point, " : " points, ") +
+                   std::to_string(runs_per_point) + (runs_per_point == 1 ? " run" : " runs") +
+                   " each\n\n| point |";
   std::string rule = "|---:|";
   for (const SweepAxis& a : axes) {
     md += " " + a.key + " |";
