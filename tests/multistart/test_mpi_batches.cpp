@@ -2,7 +2,8 @@
 // this machine (docs/MPI.md), on classical 5 cm steps (about 0.5 s a run): the rows are those of
 // the local pool, row for row; one rank solves alone; a job interrupted (Ctrl-C to mpirun) or
 // whose rank is killed mid-solve keeps every finished row, leaves no process behind and
-// resumes; a sweep gives the library the local pool gives.
+// resumes; a rank's own set-up error is reported by rank 0; a sweep gives the library the local
+// pool gives.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -113,6 +114,26 @@ TEST(MpiBatches, RowsAreTheLocalPoolsRowForRow) {
       mpirun(dir, 1, classical_batch(dir.path + "/none.csv", 2, {"--mpi", "--jobs", "0"}));
   EXPECT_EQ(none.code, 2) << none.err;
   EXPECT_NE(none.err.find("no rank would solve"), std::string::npos) << none.err;
+}
+
+// A rank whose own set-up fails (here: its problem file is missing, as on a node without the
+// shared file system) is reported by rank 0, once, with its rank; the batch leaves no CSV.
+TEST(MpiBatches, ARanksOwnSetUpErrorIsReportedByRankZero) {
+  const TempDir dir;
+  const std::string csv = dir.path + "/runs.csv";
+  std::vector<std::string> args = under_mpirun(1, classical_batch(csv, 4, {"--mpi"}));
+  args.insert(args.end(), {":", "-n", "1", SAFEPLAN_BINARY});
+  const std::vector<std::string> broken =
+      classical_batch(csv, 4, {"--mpi"});  // the same, but for its problem file
+  args.insert(args.end(), broken.begin(), broken.end());
+  args[args.size() - broken.size() + 1] = dir.path + "/missing.yaml";
+  const Outcome o = run_program(dir.path, MPIEXEC_BINARY, args);
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("missing.yaml: (file): expected a readable problem file"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("(MPI rank 1)"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(csv));
+  EXPECT_EQ(wait_until_none_names(dir.path), 0);
 }
 
 TEST(MpiBatches, AnInterruptedOrBrokenJobKeepsItsRowsAndResumes) {
