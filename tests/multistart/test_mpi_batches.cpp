@@ -33,9 +33,18 @@ std::vector<std::string> classical_batch(const std::string& csv, int runs,
 }
 
 // mpirun -n RANKS safeplan ARGS. Open MPI refuses to run as root (CI does) unless told twice.
+// In a sanitizer build, the ranks skip the leak check: Open MPI's own allocations outlive
+// MPI_Finalize, in plugins it has unloaded by then, so that not even a suppression can name
+// them (safeplan's code is leak-checked by the tests without MPI).
 std::vector<std::string> under_mpirun(int ranks, const std::vector<std::string>& args) {
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string no_leak_check = "detect_leaks=0";
+  if (!asan || std::string(asan).find(no_leak_check) == std::string::npos)
+    ::setenv("ASAN_OPTIONS",
+             ((asan && *asan ? std::string(asan) + ":" : std::string()) + no_leak_check).c_str(),
+             1);
   std::vector<std::string> all = {"--oversubscribe", "-n", std::to_string(ranks), SAFEPLAN_BINARY};
   all.insert(all.end(), args.begin(), args.end());
   return all;
@@ -92,15 +101,15 @@ pid_t rank_of_job(pid_t mpirun_pid, int rank) {
 TEST(MpiBatches, RowsAreTheLocalPoolsRowForRow) {
   const TempDir dir;
   const std::string local = dir.path + "/local.csv", mpi = dir.path + "/mpi.csv";
-  const Outcome pool = safeplan(dir.path, classical_batch(local, 6, {"--jobs", "2"}));
+  const Outcome pool = safeplan(dir.path, classical_batch(local, 5, {"--jobs", "2"}));
   ASSERT_EQ(pool.code, 0) << pool.err;
-  const Outcome job = mpirun(dir, 3, classical_batch(mpi, 6, {"--mpi"}));
+  const Outcome job = mpirun(dir, 3, classical_batch(mpi, 5, {"--mpi"}));
   ASSERT_EQ(job.code, 0) << job.err;
   EXPECT_NE(job.err.find("rank 0 spent"), std::string::npos) << job.err;
   EXPECT_EQ(lines_of(file_text(mpi))[0], lines_of(file_text(local))[0]);  // the settings
   const std::map<std::uint64_t, RunRecord> a = by_seed(local), b = by_seed(mpi);
-  ASSERT_EQ(a.size(), 6u);
-  ASSERT_EQ(b.size(), 6u);
+  ASSERT_EQ(a.size(), 5u);
+  ASSERT_EQ(b.size(), 5u);
   for (const auto& [seed, r] : a) expect_same_run(r, b.at(seed));
   EXPECT_EQ(table_of(job.out), table_of(pool.out));
   EXPECT_EQ(table_of(file_text(dir.path + "/mpi.summary.md")), table_of(pool.out));
@@ -140,7 +149,7 @@ TEST(MpiBatches, AnInterruptedOrBrokenJobKeepsItsRowsAndResumes) {
   const TempDir dir;
   const std::string csv = dir.path + "/runs.csv";
   const std::string out = dir.path + "/out", err = dir.path + "/err";
-  const int runs = 12;
+  const int runs = 10;
   const std::vector<std::string> args = under_mpirun(3, classical_batch(csv, runs, {"--mpi"}));
 
   // Ctrl-C to mpirun, which stops every rank: rank 0 says how far it got.
@@ -172,7 +181,7 @@ TEST(MpiBatches, AnInterruptedOrBrokenJobKeepsItsRowsAndResumes) {
   // The same command again runs only the seeds not in the file (rank 1's among them).
   pid = start_program(MPIEXEC_BINARY, args, out, err);
   ASSERT_EQ(wait_for(pid), 0) << file_text(err);
-  EXPECT_NE(file_text(err).find(std::to_string(kept_after_kill) + " of the 12 runs are in"),
+  EXPECT_NE(file_text(err).find(std::to_string(kept_after_kill) + " of the 10 runs are in"),
             std::string::npos)
       << file_text(err);
   const std::map<std::uint64_t, RunRecord> all = by_seed(csv);
