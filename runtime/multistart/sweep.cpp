@@ -1,11 +1,9 @@
 #include "runtime/multistart/sweep.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <map>
 #include <optional>
 #include <set>
 
@@ -60,7 +58,10 @@ Json sweep_settings(const std::vector<SweepPoint>& points, const SweepOptions& o
   first.dense_samples = options.dense_samples;
   Json settings = multistart_settings(points[0].problem, *points[0].mk, first);
   Json axes = Json::array();
-  for (const SweepAxis& a : options.axes) axes.push_back({{"key", a.key}, {"values", a.values}});
+  for (const SweepAxis& a : options.axes) {
+    axes.push_back({{"key", a.key}, {"values", a.values}});
+    if (a.with_previous) axes.back()["with_previous"] = true;  // zipped: another grid
+  }
   settings["sweep"] = axes;
   return settings;
 }

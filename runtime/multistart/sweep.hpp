@@ -57,7 +57,8 @@ std::string library_index_path(const std::string& library);
 std::string point_file_name(std::size_t point);
 
 /// What runs.csv records and a resume must match: multistart_settings of the first point (the
-/// problem with every axis at its first value) and the axes with their values.
+/// problem with every axis at its first value) and the axes with their values (and which are
+/// --with).
 nlohmann::ordered_json sweep_settings(const std::vector<SweepPoint>& points,
                                       const SweepOptions& options);
 

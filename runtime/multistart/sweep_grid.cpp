@@ -1,5 +1,6 @@
 #include "runtime/multistart/sweep_grid.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
