@@ -20,7 +20,10 @@ target_link_libraries(safemotion_multistart PUBLIC safemotion_planner)
 find_package(MPI COMPONENTS C)
 if(MPI_C_FOUND)
   target_sources(safemotion_multistart PRIVATE mpi_world.cpp)
-  target_link_libraries(safemotion_multistart PRIVATE MPI::MPI_C)
+  # Installed, the library names Open MPI's by its path: FindMPI's imported target would need
+  # the C language enabled in every project that links the package (docs/AOT.md).
+  target_link_libraries(safemotion_multistart PRIVATE $<BUILD_INTERFACE:MPI::MPI_C>
+                        $<INSTALL_INTERFACE:${MPI_C_LIBRARIES}>)
 else()
   target_sources(safemotion_multistart PRIVATE mpi_world_unavailable.cpp)
 endif()
