@@ -48,3 +48,9 @@ target_compile_options(bench_boost_interval PRIVATE -frounding-math)
 add_test(NAME performance.boost_interval_smoke
          COMMAND bench_boost_interval --benchmark_min_time=0.01)
 set_tests_properties(performance.boost_interval_smoke PROPERTIES LABELS performance TIMEOUT 120)
+
+# Rank 0's work per row of a batch (docs/MPI.md): parse the row, append it, progress.
+add_executable(bench_results_rows bench_results_rows.cpp)
+target_link_libraries(bench_results_rows PRIVATE safemotion_multistart benchmark::benchmark)
+add_test(NAME performance.results_rows_smoke COMMAND bench_results_rows --benchmark_min_time=0.01)
+set_tests_properties(performance.results_rows_smoke PROPERTIES LABELS performance TIMEOUT 120)
