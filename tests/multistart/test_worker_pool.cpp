@@ -278,7 +278,9 @@ TEST(WorkerPool, RemoteWorkersShareTheSeedsWithTheWorkerProcesses) {
     }
     EXPECT_EQ(remote_replies, remotes.answered);
     EXPECT_EQ(remotes.stats.replies, remotes.answered);
-    if (own == 0) EXPECT_EQ(remotes.answered, 12);
+    if (own == 0) {
+      EXPECT_EQ(remotes.answered, 12);
+    }
     EXPECT_GE(remotes.answered, 2);
     EXPECT_EQ(remotes.released, (std::vector<int>{1, 1}));
     expect_no_children();
