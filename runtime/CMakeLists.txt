@@ -24,6 +24,7 @@ add_library(safemotion_runtime
   bound/constraints.cpp
   bound/trajectory_report.cpp
   problem/problem_file.cpp
+  problem/key_override.cpp
   problem/yaml_documents.cpp
 )
 target_include_directories(safemotion_runtime PUBLIC ${PROJECT_SOURCE_DIR})
@@ -47,10 +48,12 @@ add_subdirectory(multistart)
 # The subcommands of safeplan, one file each.
 add_library(safemotion_commands
   cli/problem_flags.cpp
+  cli/batch_flags.cpp
   cli/plan_command.cpp
   cli/trajectory_commands.cpp
   cli/experiment_command.cpp
   cli/multistart_command.cpp
+  cli/sweep_command.cpp
   cli/figure_commands.cpp
 )
 target_link_libraries(safemotion_commands PUBLIC safemotion_planner safemotion_multistart

@@ -18,7 +18,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const std::string kHint = "results files are written by safeplan multistart; choose another -o";
+std::string choose_another(const ResultsLayout& layout) {
+  return std::string("results files are written by ") + layout.command + "; choose another -o";
+}
 
 [[noreturn]] void fail_io(const std::string& path, const std::string& what) {
   throw UserError(describe(path, "(file)", "a readable and writable results file",
@@ -55,13 +57,13 @@ void flatten(const Json& j, const std::string& prefix, std::map<std::string, std
 // The settings keys the summary reads (summary.cpp) must have the types multistart_settings
 // writes: a settings line edited by hand to hold, say, "cost": 4 is refused here, not when the
 // summary is written.
-void check_settings_types(const Json& settings, const std::string& path) {
+void check_settings_types(const Json& settings, const std::string& path, const std::string& hint) {
   const auto expect = [&](const Json& within, const std::string& where, const char* key,
                           bool (Json::*is)() const noexcept, const char* what) {
     const auto it = within.find(key);
     if (it == within.end() || ((*it).*is)()) return;
     throw UserError(
-        describe(path, "line 1, settings " + where + key, what, it->dump().substr(0, 40), kHint));
+        describe(path, "line 1, settings " + where + key, what, it->dump().substr(0, 40), hint));
   };
   expect(settings, "", "problem_file", &Json::is_string, "a string");
   expect(settings, "", "method", &Json::is_string, "a string");
@@ -79,10 +81,13 @@ void check_settings_types(const Json& settings, const std::string& path) {
 
 }  // namespace
 
-ResultsContent parse_results(const std::string& text, const std::string& path) {
+ResultsContent parse_results(const std::string& text, const std::string& path,
+                             const ResultsLayout& layout) {
   ResultsContent c;
-  const std::string prefix = std::string("# ") + kResultsFormat + " ";
-  std::map<std::uint64_t, std::size_t> row_of_seed;  // index in c.records
+  const std::string prefix = std::string("# ") + layout.format + " ";
+  const std::string hint = choose_another(layout);
+  const std::string header = results_header(layout);
+  std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> row_of_run;  // in c.records
   std::size_t at = 0;
   for (long line_number = 1;; ++line_number) {
     const std::size_t end = text.find('\n', at);
@@ -91,7 +96,7 @@ ResultsContent parse_results(const std::string& text, const std::string& path) {
       if (line_number <= 2)
         throw UserError(describe(path, "line " + std::to_string(line_number),
                                  "the settings line and the column header of a results file",
-                                 "the end of the file", kHint));
+                                 "the end of the file", hint));
       return c;
     }
     const std::string line = text.substr(at, end - at);
@@ -100,39 +105,68 @@ ResultsContent parse_results(const std::string& text, const std::string& path) {
     if (line_number == 1) {
       if (line.compare(0, prefix.size(), prefix) != 0)
         throw UserError(describe(path, "line 1", "'" + prefix + "{settings}'",
-                                 "'" + line.substr(0, 60) + "'", kHint));
+                                 "'" + line.substr(0, 60) + "'", hint));
       check_json_depth(line.substr(prefix.size()), path, "line 1");
       c.settings = Json::parse(line.substr(prefix.size()), nullptr, false);
       if (!c.settings.is_object())
         throw UserError(describe(path, "line 1",
                                  "the settings as a JSON object after '" + prefix + "'",
-                                 "'" + line.substr(prefix.size(), 60) + "'", kHint));
-      check_settings_types(c.settings, path);
+                                 "'" + line.substr(prefix.size(), 60) + "'", hint));
+      check_settings_types(c.settings, path, hint);
     } else if (line_number == 2) {
-      if (line != csv_header())
+      if (line != header)
         throw UserError(
-            describe(path, "line 2", "the column header '" + csv_header() + "'", "'" + line + "'",
+            describe(path, "line 2", "the column header '" + header + "'", "'" + line + "'",
                      "the file was written by another version of safeplan; choose another -o"));
     } else if (!line.empty() && line[0] != '#') {
-      RunRecord r = parse_csv_row(line, path, line_number);
-      const auto [it, first] = row_of_seed.emplace(r.seed, c.records.size());
+      RunRecord r = parse_results_row(line, layout, path, line_number);
+      const auto [it, first] = row_of_run.emplace(std::pair(r.point, r.seed), c.records.size());
       if (first) {
         c.records.push_back(std::move(r));
       } else if (c.records[it->second].crashed()) {
         c.records[it->second] = std::move(r);  // a resume ran the crashed seed again
         ++c.superseded;
       } else {
-        throw UserError(describe(path, "line " + std::to_string(line_number),
-                                 "each seed once (again only after a crashed run)",
-                                 "seed " + std::to_string(r.seed) + " again",
-                                 "remove one of its lines"));
+        throw UserError(describe(
+            path, "line " + std::to_string(line_number),
+            std::string(layout.point_column ? "each point and seed" : "each seed") +
+                " once (again only after a crashed run)",
+            (layout.point_column ? "point " + std::to_string(r.point) + ", " : std::string()) +
+                "seed " + std::to_string(r.seed) + " again",
+            "remove one of its lines"));
       }
     }
   }
 }
 
-ResultsContent read_results(const std::string& path) {
-  return parse_results(read_input_file(path, "results file", kMaxResultsBytes), path);
+std::string results_header(const ResultsLayout& layout) {
+  return (layout.point_column ? "point," : "") + csv_header();
+}
+
+std::string results_row(const RunRecord& record, const ResultsLayout& layout) {
+  return (layout.point_column ? std::to_string(record.point) + "," : "") + csv_row(record);
+}
+
+RunRecord parse_results_row(const std::string& line, const ResultsLayout& layout,
+                            const std::string& file, long line_number) {
+  if (!layout.point_column) return parse_csv_row(line, file, line_number);
+  // The point is a plain number, never quoted: the row's first comma ends it.
+  const std::size_t comma = line.find(',');
+  const std::string point = line.substr(0, comma);
+  const bool number = !point.empty() && point.size() < 20 &&
+                      point.find_first_not_of("0123456789") == std::string::npos;
+  if (comma == std::string::npos || !number)
+    throw UserError(describe(file, "line " + std::to_string(line_number) + ", column point",
+                             "a grid point's index", "'" + point + "'",
+                             std::string("results files are written by ") + layout.command +
+                                 "; remove the line to have its run done again"));
+  RunRecord r = parse_csv_row(line.substr(comma + 1), file, line_number);
+  r.point = std::stoull(point);
+  return r;
+}
+
+ResultsContent read_results(const std::string& path, const ResultsLayout& layout) {
+  return parse_results(read_input_file(path, "results file", kMaxResultsBytes), path, layout);
 }
 
 void check_settings(const Json& found, const Json& wanted, const std::string& path) {
@@ -159,7 +193,9 @@ void check_settings(const Json& found, const Json& wanted, const std::string& pa
         differences, "give the flags the file was made with, or choose another -o"));
 }
 
-ResultsWriter::ResultsWriter(const std::string& path, const Json& settings) : path_(path) {
+ResultsWriter::ResultsWriter(const std::string& path, const Json& settings,
+                             const ResultsLayout& layout)
+    : path_(path), layout_(layout) {
   struct stat st;
   if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
     throw UserError(describe(path, "(file)", "a results file", "a symbolic link",
@@ -167,8 +203,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const Json& settings) : pa
                              "name the file itself, or choose another -o"));
   if (::lstat(path.c_str(), &st) != 0) {
     if (errno != ENOENT) fail_io(path, "cannot inspect it");
-    write_file_atomically(path, std::string("# ") + kResultsFormat + " " + settings.dump() + "\n" +
-                                    csv_header() + "\n");
+    write_file_atomically(path, std::string("# ") + layout.format + " " + settings.dump() + "\n" +
+                                    results_header(layout) + "\n");
     created_ = true;
   }
   // O_NOFOLLOW: a link planted after the check above is refused too, not appended through.
@@ -177,12 +213,12 @@ ResultsWriter::ResultsWriter(const std::string& path, const Json& settings) : pa
   try {
     if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode))
       throw UserError(describe(path, "(file)", "a results file (a regular file)",
-                               "a directory or a special file", kHint));
+                               "a directory or a special file", choose_another(layout)));
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
       throw UserError(describe(path, "(file)", "a results file no other process is writing",
-                               "one locked by another safeplan multistart",
+                               std::string("one locked by another ") + layout.command,
                                "wait for it to finish, or choose another -o"));
-    existing_ = parse_results(read_all(fd_, path), path);
+    existing_ = parse_results(read_all(fd_, path), path, layout);
     check_settings(existing_.settings, settings, path);
     if (existing_.discarded_partial_line &&
         ::ftruncate(fd_, static_cast<off_t>(existing_.complete_bytes)) != 0)
@@ -199,7 +235,7 @@ ResultsWriter::~ResultsWriter() {
 }
 
 void ResultsWriter::append(const RunRecord& record) {
-  const std::string line = csv_row(record) + "\n";
+  const std::string line = results_row(record, layout_) + "\n";
   if (!write_all(fd_, line.data(), line.size())) fail_io(path_, "cannot append a run");
   ++appended_;
 }

@@ -738,15 +738,8 @@ Problem parse_problem(const YAML::Node& doc, const std::string& source,
   return p;
 }
 
-Problem read_problem_file(const std::string& path) {
-  return parse_problem_text(read_input_file(path, "problem file", kMaxProblemBytes), path,
-                            fs::path(path).parent_path().string());
-}
-
-Problem parse_problem_text(const std::string& text, const std::string& path,
-                           const std::string& base_dir) {
+YAML::Node parse_problem_document(const std::string& text, const std::string& path) {
   const Reader r(path);
-  YAML::Node doc;
   try {
     const DocumentStarts starts = document_starts(text);
     if (starts.stuck)
@@ -761,13 +754,29 @@ Problem parse_problem_text(const std::string& text, const std::string& path,
       throw UserError(describe(r.where(starts.marks[1]), "(document)", "one YAML document",
                                std::to_string(starts.marks.size()) + " documents"));
     }
-    doc = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw UserError(describe(r.where(e.mark), "(document)", "valid YAML", e.msg));
   } catch (const YAML::Exception& e) {
     throw UserError(describe(path, "(document)", "valid YAML", e.what()));
   }
-  return parse_problem(doc, path, base_dir);
+}
+
+YAML::Node read_problem_document(const std::string& path) {
+  return parse_problem_document(read_input_file(path, "problem file", kMaxProblemBytes), path);
+}
+
+Problem parse_problem_text(const std::string& text, const std::string& path,
+                           const std::string& base_dir) {
+  return parse_problem(parse_problem_document(text, path), path, base_dir);
+}
+
+Problem read_problem_file(const std::string& path) {
+  return parse_problem(read_problem_document(path), path, problem_base_dir(path));
+}
+
+std::string problem_base_dir(const std::string& path) {
+  return fs::path(path).parent_path().string();
 }
 
 }  // namespace safemotion

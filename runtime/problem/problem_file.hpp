@@ -93,4 +93,14 @@ Problem read_problem_file(const std::string& path);
 Problem parse_problem_text(const std::string& text, const std::string& path,
                            const std::string& base_dir);
 
+/// The first half of parse_problem_text: TEXT's one YAML document, not yet validated (to change
+/// keys before parse_problem: key_override.hpp). Throws UserError naming PATH.
+YAML::Node parse_problem_document(const std::string& text, const std::string& path);
+
+/// parse_problem_document of the file PATH, read within the problem file's size limit.
+YAML::Node read_problem_document(const std::string& path);
+
+/// The directory the model.urdf of the problem file PATH is relative to, for parse_problem.
+std::string problem_base_dir(const std::string& path);
+
 }  // namespace safemotion

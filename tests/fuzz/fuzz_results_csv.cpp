@@ -1,7 +1,7 @@
-// Multi-start results CSV (what a resumed `safeplan multistart` reads) -> records -> the summary
-// it writes, and the settings check a resume makes. Every record read must write back as the
-// line it reads as (csv_row after parse_csv_row is a fixed point), so a resume never changes a
-// finished run.
+// Results CSV (what a resumed `safeplan multistart` or `safeplan sweep` reads; the first line's
+// format names which) -> records -> the summary it writes, and the settings check a resume
+// makes. Every record read must write back as the line it reads as (results_row after
+// parse_results_row is a fixed point), so a resume never changes a finished run.
 #include <string>
 
 #include "runtime/multistart/results_file.hpp"
@@ -15,11 +15,15 @@ constexpr const char* kName = "fuzz_results_csv";
 
 void exercise(const std::string& text) {
   const std::string source = "fuzz.csv";
-  const multistart::ResultsContent c = multistart::parse_results(text, source);
+  const std::string sweep_format = std::string("# ") + multistart::kSweepResults.format;
+  const multistart::ResultsLayout& layout =
+      text.rfind(sweep_format, 0) == 0 ? multistart::kSweepResults : multistart::kMultistartResults;
+  const multistart::ResultsContent c = multistart::parse_results(text, source, layout);
   require(c.complete_bytes <= text.size(), kName, "complete_bytes past the end of the file");
   for (const multistart::RunRecord& r : c.records) {
-    const std::string line = multistart::csv_row(r);
-    const std::string again = multistart::csv_row(multistart::parse_csv_row(line, source, 3));
+    const std::string line = multistart::results_row(r, layout);
+    const std::string again =
+        multistart::results_row(multistart::parse_results_row(line, layout, source, 3), layout);
     require(again == line, kName, "a record that does not write back as read: " + line);
   }
   const multistart::Summary s = multistart::summarise(c.records, 1e-6);

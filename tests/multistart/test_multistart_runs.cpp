@@ -61,7 +61,7 @@ Batch run_batch(const std::string& csv, long runs, const PlanRunner& plan) {
   Problem problem;  // method safe, cost time, seed 1
   KernelSet kernels;
   kernels.model_hash = "stand-in";
-  const ModelWithKernels mk{Model{}, &kernels};
+  const ModelWithKernels mk{Model{}, &kernels, {}};
   MultistartOptions options;
   options.problem_file = "stand-in.yaml";
   options.runs = runs;
