@@ -53,8 +53,11 @@ int plan_walk_command(const Problem& p, const std::string& output,
         << w.problems[k].model.root << ":\n"
         << planner::plan_summary(w.problems[k], w.results[k]);
   out << "safeplan: walk: step 1 solved in " << w.solve_seconds << " s ("
-      << (w.passes > 1 ? "twice: its image failed, solved again with headroom" : "once")
+      << (w.passes > 1 ? std::to_string(w.passes) +
+                             " times: its image failed, solved again with headroom for it"
+                       : std::string("once"))
       << "), its mirror image certified in " << w.certify_seconds << " s\n";
+  for (const std::string& f : w.image_failures) out << "safeplan: walk: " << f << "\n";
   out << "safeplan: walk: " << w.message
       << (w.document.is_null() ? "; nothing written" : "; wrote " + output) << "\n";
   return w.exit_code;

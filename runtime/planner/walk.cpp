@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -112,15 +113,13 @@ std::vector<std::pair<double, double>> shrunk(const std::vector<std::pair<double
   return shrunk_area * area > 0.0 ? out : poly;  // a sole too small to shrink keeps its size
 }
 
-/// STEP with headroom for its mirror image: every effort limit of MODEL kHeadroomEffort lower,
-/// the stance sole kHeadroomSole smaller on every side.
-Problem with_headroom(const Problem& step, const Model& model) {
-  Problem p = step;
-  const Model limited = apply_limit_overrides(model, step.limits, step.source);
-  for (const ChainJoint& j : limited.joints)
-    if (j.limits.effort > 0.0) p.limits[j.name].effort = j.limits.effort * (1.0 - kHeadroomEffort);
-  if (!p.sole.empty()) p.sole = shrunk(p.sole, kHeadroomSole);
-  return p;
+/// The joint a row of kind torque or velocity is named after ("torque_max[l_knee]" -> l_knee),
+/// empty for any other row.
+std::string row_joint(const Constraint& c) {
+  if (c.kind != "torque" && c.kind != "velocity") return {};
+  const size_t open = c.name.find('['), close = c.name.rfind(']');
+  if (open == std::string::npos || close == std::string::npos || close < open) return {};
+  return c.name.substr(open + 1, close - open - 1);
 }
 
 using Clock = std::chrono::steady_clock;
@@ -199,6 +198,67 @@ void check_walk_structure(const std::vector<TrajectoryDocument>& steps,
   }
 }
 
+Problem image_headroom(const Problem& solve, const Model& model, const MirrorPairing& pairing,
+                       const PlanResult& image, bool spread, Json& headroom, std::string& broke) {
+  Problem p = solve;
+  const Model limited = apply_limit_overrides(model, solve.limits, solve.source);
+  const auto shrink_sole = [&] {
+    if (!p.sole.empty()) p.sole = shrunk(p.sole, kHeadroomSole);
+    headroom["sole"] = headroom.value("sole", 0.0) + kHeadroomSole;
+    return p;
+  };
+  const auto uniform = [&] {
+    for (const ChainJoint& j : limited.joints)
+      if (j.limits.effort > 0.0) {
+        p.limits[j.name].effort = j.limits.effort * (1.0 - kHeadroomEffort);
+        headroom["limits"][j.name]["effort"] = *p.limits[j.name].effort;
+      }
+    headroom["uniform"] = kHeadroomEffort;
+    return shrink_sole();
+  };
+  std::map<int, double> excess;  // constraint -> the most the image broke it by
+  if (image.certificate)
+    for (const CertificateEntry& e : image.certificate->entries)
+      if (e.margin() < 0.0) excess[e.constraint] = std::max(excess[e.constraint], -e.margin());
+  if (excess.empty()) {  // not certified for another reason
+    broke = image.certificate ? image.certificate->failure : image.message;
+    return uniform();
+  }
+  for (const auto& [c, by] : excess)
+    broke += (broke.empty() ? "" : ", ") + image.constraints.at(static_cast<size_t>(c)).name +
+             " by " + number(by);
+  std::map<std::string, size_t> index;
+  for (size_t i = 0; i < limited.joints.size(); ++i) index[limited.joints[i].name] = i;
+  bool zmp = false;
+  std::set<std::string> tightened;
+  for (const auto& [c, by] : excess) {
+    const Constraint& row = image.constraints.at(static_cast<size_t>(c));
+    if (row.kind == "zmp") {
+      zmp = true;
+      continue;
+    }
+    const auto it = index.find(row_joint(row));
+    if (it == index.end()) return uniform();
+    const ChainJoint& partner = limited.joints[static_cast<size_t>(pairing.partner[it->second])];
+    const bool torque = row.kind == "torque";
+    const double now = torque ? partner.limits.effort : partner.limits.velocity;
+    const double lower = now - kHeadroomFactor * by;
+    if (!(now > 0.0) || !(lower > 0.5 * now)) return uniform();
+    (torque ? p.limits[partner.name].effort : p.limits[partner.name].velocity) = lower;
+    headroom["limits"][partner.name][torque ? "effort" : "velocity"] = lower;
+    tightened.insert(partner.name);
+  }
+  if (spread) {
+    for (const ChainJoint& j : limited.joints)
+      if (j.limits.effort > 0.0 && !tightened.count(j.name)) {
+        p.limits[j.name].effort = j.limits.effort * (1.0 - kHeadroomSpread);
+        headroom["limits"][j.name]["effort"] = *p.limits[j.name].effort;
+      }
+    headroom["spread"] = kHeadroomSpread;
+  }
+  return zmp ? shrink_sole() : p;
+}
+
 Json walk_continuity(const std::vector<TrajectoryDocument>& steps,
                      std::vector<std::string>& problems) {
   Json list = Json::array();
@@ -226,28 +286,49 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   if (steps == 1) w.problems.pop_back();
   // Solve the step on the first sole and certify its mirror image on the other. A robot that is
   // not its own mirror image (the HOAP-3's chest is 0.9 mm off centre) can fail there; the step
-  // is then solved again from where the first solve ended with headroom for the image, and both
-  // are certified with the real limits.
+  // is then solved again from where the last solve ended, with headroom for the rows the image
+  // broke (with_headroom; the first time spread to every torque, and without the spread if that
+  // solve fails), up to kWalkPasses solves; both steps are certified with the real limits.
   w.results.resize(w.problems.size());
   const ModelWithKernels& first = kernels(w.problems[0]);
+  const MirrorPairing pairing = problem_mirror_pairing(w.problems[0], first.model);
   PlanOptions attempt = options;
-  for (int pass = 0; pass < 2; ++pass) {
-    const Problem solve = pass == 0 ? w.problems[0] : with_headroom(w.problems[0], first.model);
+  Problem solve = w.problems[0], solved = solve;  // solved: the last one that gave a trajectory
+  Json headroom = Json::object(), solved_headroom = headroom;
+  bool spread = true;           // the first headroom spreads to the rows the image kept
+  bool retry_unspread = false;  // the solve just made was that first headroom's
+  for (int pass = 0; pass < kWalkPasses; ++pass) {
     const auto started = Clock::now();
     PlanResult r = plan(solve, first, attempt);
     w.passes = pass + 1;
     w.solve_seconds += seconds_since(started);
+    if (!r.document && retry_unspread) {  // the spread was too much: the broken rows only
+      retry_unspread = false;
+      headroom = solved_headroom;
+      std::string broke;
+      solve = image_headroom(solved, first.model, pairing, w.results[1], false, headroom, broke);
+      w.image_failures.push_back("solve " + std::to_string(pass + 1) + " (" + r.status +
+                                 ") had headroom on every torque; solved again with it on the "
+                                 "broken rows only");
+      continue;
+    }
     if (!r.document) {
       w.results = {r};
       w.exit_code = r.exit_code;
-      w.message = "step 1" + std::string(pass == 0 ? "" : " (with headroom for its image)") + ": " +
-                  r.message;
+      w.message =
+          "step 1" +
+          (pass == 0 ? std::string()
+                     : " (solve " + std::to_string(pass + 1) + ", with headroom for its image)") +
+          ": " + r.message;
       return w;
     }
+    retry_unspread = false;
+    solved = solve;
+    solved_headroom = headroom;
     attempt.initial = r.document->trajectory;
-    if (pass == 1) {  // certified with the real limits; the solve's account kept
+    if (pass > 0) {  // certified with the real limits; the solve's account kept
       Json solver = r.document->extra["solver"];
-      solver["headroom"] = {{"effort", kHeadroomEffort}, {"sole", kHeadroomSole}};
+      solver["headroom"] = headroom;
       PlanResult real =
           certify_given(w.problems[0], first, r.document->trajectory, solver, options);
       real.solve = r.solve;
@@ -259,8 +340,7 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
     w.results[0] = std::move(r);
     if (w.problems.size() == 1) break;
     const ModelWithKernels& second = kernels(w.problems[1]);
-    const Trajectory image = mirrored_step(w.results[0].document->trajectory, first.model,
-                                           problem_mirror_pairing(w.problems[0], first.model),
+    const Trajectory image = mirrored_step(w.results[0].document->trajectory, first.model, pairing,
                                            second.model, walk.source);
     const Json given = {{"status", "given"},
                         {"given", "the mirror image of step 1 (runtime/planner/walk.hpp)"}};
@@ -268,6 +348,11 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
     w.results[1] = certify_given(w.problems[1], second, image, given, options);
     w.certify_seconds += seconds_since(certifying);
     if (w.results[0].certified && w.results[1].certified) break;
+    std::string broke;
+    solve = image_headroom(solve, first.model, pairing, w.results[1], spread, headroom, broke);
+    retry_unspread = spread;
+    spread = false;
+    w.image_failures.push_back("solve " + std::to_string(pass + 1) + "'s image broke " + broke);
   }
 
   std::vector<TrajectoryDocument> docs;

@@ -17,15 +17,15 @@
 // other sole, its own kernels) by the same rows as a plan (certify_given). A robot that is not
 // its own mirror image can fail there (the HOAP-3's chest is 0.9 mm off centre: the image of a
 // step whose torques touch their limits exceeds them by up to 3 %); step 1 is then solved again,
-// from where the first solve ended, with headroom (kHeadroomEffort, kHeadroomSole) and both are
-// certified with the real limits. Tried and rejected: a sequence of solves, each from where the
-// previous one ended, failed at the first exchange of feet (the greedy first step ends with the
-// body over its stance foot, from which the other foot cannot take the load at rest); solving
-// the other sole from the image reached the other sole's limits and failed on the first.
-// The price of rest-to-rest steps: the joint velocities are zero at each support exchange, but the
-// accelerations are not (q'' = 0 too would need the centre of mass over both soles at once). The
-// load changes feet at once: the accelerations, torques and ZMP jump there, as in any model
-// without a double-support phase, and each step's certificate covers its own closed interval.
+// from where the last solve ended, with headroom for the rows the image broke (with_headroom in
+// walk.cpp), and both are certified with the real limits. Tried and rejected: a sequence of solves,
+// each from where the previous one ended, failed at the first exchange of feet (the greedy first
+// step ends with the body over its stance foot, from which the other foot cannot take the load at
+// rest); solving the other sole from the image reached the other sole's limits and failed on the
+// first. The price of rest-to-rest steps: the joint velocities are zero at each support exchange,
+// but the accelerations are not (q'' = 0 too would need the centre of mass over both soles at
+// once). The load changes feet at once: the accelerations, torques and ZMP jump there, as in any
+// model without a double-support phase, and each step's certificate covers its own closed interval.
 //
 // At the exchange the soles meet the ground to within a few kFlatBand
 // (ConstraintOptions::swing_ground_band, docs/WALK.md): the mirror lands the new swing sole up to
@@ -52,10 +52,32 @@ inline bool is_walk_document(const nlohmann::ordered_json& doc) {
   return format != doc.end() && *format == kWalkFormat;
 }
 
-/// The headroom step 1 is solved again with when its mirror image fails on the other sole: every
-/// effort limit this fraction lower, the stance sole this much (metres) smaller on every side.
-/// Planning only: both steps are certified with the real limits and sole.
-inline constexpr double kHeadroomEffort = 0.05, kHeadroomSole = 0.002;
+/// The headroom step 1 is solved again with when its mirror image fails on the other sole
+/// (plan_walk, up to kWalkPasses solves in all): a torque or velocity limit the image broke by e
+/// makes the mirrored joint's limit kHeadroomFactor e lower in step 1 (and, the first time, every
+/// other effort limit kHeadroomSpread lower); a broken ZMP row, the stance sole kHeadroomSole
+/// (metres) smaller on every side; any other broken row, every effort limit kHeadroomEffort lower
+/// and the sole kHeadroomSole smaller. Planning only: both steps are certified with the real limits
+/// and sole.
+inline constexpr double kHeadroomFactor = 2.0, kHeadroomSpread = 0.01, kHeadroomEffort = 0.05,
+                        kHeadroomSole = 0.002;
+inline constexpr int kWalkPasses = 4;
+
+/// SOLVE (step 1's problem, as last solved on MODEL) with headroom for what its mirror IMAGE
+/// (certified on the other sole: its constraints and certificate) broke, added to SOLVE's own.
+/// A torque or velocity row of joint J that the image broke by e makes the same limit of J's
+/// partner by PAIRING (the joint J mirrors) kHeadroomFactor e lower: the image's value there is
+/// the partner's, up to the robot's asymmetry. A broken ZMP row makes the stance sole
+/// kHeadroomSole smaller on every side. With SPREAD, every other effort limit is kHeadroomSpread
+/// lower too: the asymmetry moves every stance torque, and a row at its limit that the image kept
+/// would break in the next solve's. Any other broken row, an image not certified for another
+/// reason, or a limit that would fall below half its value gives the uniform headroom: every
+/// effort limit kHeadroomEffort lower and the sole kHeadroomSole smaller. HEADROOM records what
+/// was tightened ({"limits": {joint: {"effort" | "velocity": value}}, "sole": metres, "spread"
+/// or "uniform"}), BROKE what the image broke, for the user.
+Problem image_headroom(const Problem& solve, const Model& model, const MirrorPairing& pairing,
+                       const PlanResult& image, bool spread, nlohmann::ordered_json& headroom,
+                       std::string& broke);
 
 /// Step K's problem (0-based) of the walk WALK: WALK itself for even K; for odd K the stance and
 /// swing swapped (model root and tip, contact.sole and swing.sole) and the pose targets and ZMP
@@ -78,9 +100,10 @@ struct WalkResult {
   int exit_code = 1;                // 0 only when certified
   std::string message;
   nlohmann::ordered_json document;  // the walk document, when both steps have a document
-  int passes = 0;                   // solves of step 1: 1, or 2 with headroom for its image
-  double solve_seconds = 0.0;       // their wall time (kernels not included)
-  double certify_seconds = 0.0;     // wall time certifying the images on the other sole
+  int passes = 0;                   // solves of step 1: 1, or more with headroom for its image
+  std::vector<std::string> image_failures;  // per solve whose image failed: the rows it broke
+  double solve_seconds = 0.0;               // their wall time (kernels not included)
+  double certify_seconds = 0.0;             // wall time certifying the images on the other sole
 };
 
 /// Plans WALK (walk.steps >= 1). Throws UserError as plan().

@@ -100,7 +100,7 @@ SETTINGS = {"problem_file": "models/hoap3/step5cm.yaml", "method": "safe", "cost
 
 
 def results_seeds():
-    """Multi-start results files (fuzz_results_csv.cpp)."""
+    """Multi-start and sweep results files (fuzz_results_csv.cpp)."""
     out = clear_seeds("results_csv")
     head = "# safemotion-multistart/1 " + json.dumps(SETTINGS, separators=(",", ":")) + "\n"
     head += CSV_HEADER + "\n"
@@ -117,6 +117,12 @@ def results_seeds():
     (out / "seed-comments.csv").write_text(head + "# a comment\n" + rows[2] + "\n\n" + rows[3] + "\n")
     (out / "seed-header-only.csv").write_text(head)
     (out / "seed-seed-twice.csv").write_text(head + rows[0] + "\n" + rows[0] + "\n")
+    # safeplan sweep's runs.csv: the same rows after a grid point's index.
+    sweep = "# safemotion-sweep/1 " + json.dumps(SETTINGS, separators=(",", ":")) + "\n"
+    sweep += "point," + CSV_HEADER + "\n"
+    (out / "seed-sweep.csv").write_text(
+        sweep + "".join(f"{i % 3},{row}\n" for i, row in enumerate(rows)))
+    (out / "seed-sweep-bad-point.csv").write_text(sweep + "x1," + rows[0] + "\n")
 
 
 def cache_entry(key, blobs):
