@@ -37,7 +37,8 @@ Command add_experiment_command(CLI::App& app) {
       safemotion::experiments::add_zmp_enclosure_experiment(*cmd),
       safemotion::experiments::add_stick_experiment(*cmd),
       safemotion::experiments::add_step_history_experiment(*cmd),
-      safemotion::experiments::add_view_experiment(*cmd)};
+      safemotion::experiments::add_view_experiment(*cmd),
+      safemotion::experiments::add_walk_map_experiment(*cmd)};
   return {cmd, [experiments] {
             for (const Command& e : experiments)
               if (e.app->parsed()) return e.run();

@@ -6,6 +6,7 @@
 #include "runtime/experiments/step_history.hpp"
 #include "runtime/experiments/stick_figure.hpp"
 #include "runtime/experiments/view.hpp"
+#include "runtime/experiments/walk_map.hpp"
 #include "runtime/experiments/zmp_enclosure.hpp"
 #include "runtime/experiments/zmp_history.hpp"
 #include "runtime/kernels/kernel_set.hpp"
@@ -128,6 +129,31 @@ Command add_view_experiment(CLI::App& experiment) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1 << 16));
   return {cmd, [o] { return run_view(*o, std::cout); }};
+}
+
+Command add_walk_map_experiment(CLI::App& experiment) {
+  auto o = std::make_shared<WalkMapOptions>();
+  CLI::App* cmd = experiment.add_subcommand(
+      "walk-map",
+      "a walk seen from above (stance soles, swing sole, ZMP path and its guaranteed boxes) and "
+      "the smallest margin of each family of rows per step, bounded again over each whole step");
+  cmd->footer(
+      "FILE is a walk document (safeplan plan of a problem with a walk block) or a trajectory "
+      "document. Writes NAME.{dat,md,gp,png,svg} (the map) and NAME_margins.{dat,gp,png,svg} "
+      "into DIR, all or nothing. Example:\n"
+      "  safeplan plan models/hoap3/walk.yaml -o walk.json\n"
+      "  safeplan experiment walk-map walk.json -o out/walk");
+  cmd->add_option("FILE", o->input, "walk or trajectory document (JSON)")->required();
+  cmd->add_option("-o", o->output_dir, "write the figures here")->required();
+  cmd->add_option("--name", o->name, "output file stem")->capture_default_str();
+  cmd->add_option("--samples", o->samples, "ZMP samples per step, both ends included")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--box-splits", o->box_splits,
+                  "ZMP boxes: sub-intervals per certificate interval, at least")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 16));
+  return {cmd, [o] { return run_walk_map(*o, std::cout); }};
 }
 
 }  // namespace safemotion::experiments

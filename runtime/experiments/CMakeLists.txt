@@ -1,6 +1,7 @@
 # The paper's figures reproduced (`safeplan experiment zmp-history|zmp-enclosure|stick`) and the
 # physical step's (`step-history`): data files, gnuplot scripts and their PNG/SVG, and an
-# animated SVG of the motions; and the motion in 3-D in the browser (`view`).
+# animated SVG of the motions; the motion in 3-D in the browser (`view`); a walk from above with
+# its margins per step (`walk-map`).
 add_library(safemotion_experiments
   experiment_files.cpp
   table1.cpp
@@ -14,6 +15,7 @@ add_library(safemotion_experiments
   view_input.cpp
   view_scene.cpp
   view.cpp
+  walk_map.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/view_page_text.cpp
 )
 target_link_libraries(safemotion_experiments PUBLIC safemotion_planner)

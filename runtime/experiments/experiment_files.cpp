@@ -60,8 +60,10 @@ ExperimentTrajectory load_experiment_trajectory(const std::string& file) {
 }
 
 ExperimentTrajectory load_experiment_trajectory(TrajectoryDocument doc, const std::string& file,
-                                                const std::string& base_dir) {
-  ModelWithKernels mk = load_model_with_kernels(doc.model, base_dir, file, shipped_kernels());
+                                                const std::string& base_dir,
+                                                const KernelNeeds& needs) {
+  ModelWithKernels mk =
+      load_model_with_kernels(doc.model, base_dir, file, shipped_kernels(), needs);
   planner::DocumentConstraints c = planner::document_constraints(doc, mk, file);
   std::string method;
   const auto m = doc.extra.find("method");

@@ -32,9 +32,11 @@ struct ExperimentTrajectory {
 /// Reads FILE and builds its model and kernels (shipped ones). Throws UserError naming the file.
 ExperimentTrajectory load_experiment_trajectory(const std::string& file);
 /// The same for a document already read (a step of a walk document): its URDF path is relative to
-/// BASE_DIR, and SOURCE names it in messages ("walk.json: steps[2]").
+/// BASE_DIR, SOURCE names it in messages ("walk.json: steps[2]"), and NEEDS says which kernels
+/// beyond the values it needs (the Taylor ones for the Taylor form).
 ExperimentTrajectory load_experiment_trajectory(TrajectoryDocument doc, const std::string& source,
-                                                const std::string& base_dir);
+                                                const std::string& base_dir,
+                                                const KernelNeeds& needs = {});
 
 /// The signals (piece_enclosure.hpp numbering: q, q-dot, q-ddot, kernel outputs) at S, from the
 /// double kernel.

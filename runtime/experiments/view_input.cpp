@@ -63,7 +63,8 @@ Transform<double> tip_at_end(const ExperimentTrajectory& t) {
   return posture(t.mk.model, t.doc.trajectory.sample(1.0).q).tip;
 }
 
-ViewInput read_walk(const std::string& file, const Json& doc, const std::string& base_dir) {
+ViewInput read_walk(const std::string& file, const Json& doc, const std::string& base_dir,
+                    const KernelNeeds& needs) {
   ViewInput in{file, true, {}};
   const auto steps = doc.find("steps");
   if (steps == doc.end() || !steps->is_array() || steps->empty())
@@ -81,7 +82,7 @@ ViewInput read_walk(const std::string& file, const Json& doc, const std::string&
   for (size_t k = 0; k < steps->size(); ++k) {
     const std::string source = file + ": steps[" + std::to_string(k) + "]";
     ExperimentTrajectory t =
-        load_experiment_trajectory(parse_trajectory((*steps)[k], source), source, base_dir);
+        load_experiment_trajectory(parse_trajectory((*steps)[k], source), source, base_dir, needs);
     const Transform<double> pose =
         placements == doc.end() ? next : placement(file, (*placements)[k], k, t.doc.model.root);
     next = pose * tip_at_end(t);
@@ -98,7 +99,7 @@ double ViewInput::duration() const {
   return steps.empty() ? 0.0 : steps.back().start + steps.back().t.doc.trajectory.duration();
 }
 
-ViewInput read_view_input(const std::string& file) {
+ViewInput read_view_input(const std::string& file, const KernelNeeds& needs) {
   const Json doc = read_json_file(file);
   const std::string dir = std::filesystem::path(file).parent_path().string();
   const std::string base_dir = dir.empty() ? "." : dir;
@@ -108,12 +109,12 @@ ViewInput read_view_input(const std::string& file) {
   const auto format = doc.find("format");
   if (format == doc.end())
     throw UserError(describe(file, "format", expected, "nothing (the key is missing)"));
-  if (*format == kWalkFormat) return read_walk(file, doc, base_dir);
+  if (*format == kWalkFormat) return read_walk(file, doc, base_dir, needs);
   if (*format != kTrajectoryFormat)
     throw UserError(describe(file, "format", expected, shown(*format)));
   ViewInput in{file, false, {}};
   in.steps.push_back(
-      {load_experiment_trajectory(parse_trajectory(doc, file), file, base_dir), {}, 0.0});
+      {load_experiment_trajectory(parse_trajectory(doc, file), file, base_dir, needs), {}, 0.0});
   return in;
 }
 

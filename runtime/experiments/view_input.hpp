@@ -37,8 +37,9 @@ struct ViewInput {
   double duration() const;
 };
 
-/// Reads FILE, either format, with each step's model and kernels. Throws UserError naming the
-/// file and the element ("walk.json: placements[2].xyz: expected 3 finite numbers, got ...").
-ViewInput read_view_input(const std::string& file);
+/// Reads FILE, either format, with each step's model and kernels (NEEDS: which parts beyond the
+/// values). Throws UserError naming the file and the element ("walk.json: placements[2].xyz:
+/// expected 3 finite numbers, got ...").
+ViewInput read_view_input(const std::string& file, const KernelNeeds& needs = {});
 
 }  // namespace safemotion::experiments

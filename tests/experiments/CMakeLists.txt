@@ -27,7 +27,7 @@ set_tests_properties(experiments.step_history PROPERTIES LABELS experiments TIME
 
 # The 3-D view (safeplan experiment view) of the 12-joint 3-D step, planned once by the fixture
 # experiments.view_plan for both of its tests: the page's scene against the point kernel, walks
-# and bad input (test_view); the page in headless Chromium, skipped without one (view_browser).
+# and bad input, and the walk map (test_view); the page in headless Chromium, skipped without one (view_browser).
 set(view_dir ${CMAKE_CURRENT_BINARY_DIR}/view)
 file(MAKE_DIRECTORY ${view_dir})
 add_test(NAME experiments.view_plan
@@ -36,7 +36,7 @@ add_test(NAME experiments.view_plan
 set_tests_properties(experiments.view_plan PROPERTIES FIXTURES_SETUP view_plan
                      LABELS experiments TIMEOUT 300)
 
-add_executable(test_view test_view.cpp)
+add_executable(test_view test_view.cpp test_walk_map.cpp)
 target_link_libraries(test_view PRIVATE experiment_test_support GTest::gtest_main)
 target_compile_definitions(test_view PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            VIEW_STEP3D="${view_dir}/step3d.json")
