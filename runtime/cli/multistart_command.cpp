@@ -63,7 +63,8 @@ Command add_multistart_command(CLI::App& app) {
             if (!f->summary_only) o.jobs = f->batch.worker_processes();
             // Another MPI rank: the problem and the model, quietly (rank 0 warns), and the job.
             auto setup = [f] {
-              auto p = std::make_shared<const Problem>(f->problem.read());
+              auto p = std::make_shared<const Problem>(
+                  single_step(f->problem.read(), "safeplan multistart"));
               auto mk = std::make_shared<const ModelWithKernels>(load_model(*p));
               const multistart::Job job =
                   multistart::multistart_job(*p, *mk, f->options.dense_samples);
@@ -71,7 +72,7 @@ Command add_multistart_command(CLI::App& app) {
             };
             return f->batch.run(setup, [f](multistart::RemoteWorkers* remote) {
               multistart::MultistartOptions& o = f->options;
-              const Problem p = f->problem.read();
+              const Problem p = single_step(f->problem.read(), "safeplan multistart");
               const ModelWithKernels mk = load_model(p);
               print_model_warnings(mk.model, "safeplan");
               if (f->summary_only)

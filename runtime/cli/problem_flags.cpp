@@ -80,4 +80,13 @@ Problem ProblemFlags::apply(Problem p) const {
   return p;
 }
 
+const Problem& single_step(const Problem& p, const std::string& command) {
+  if (p.walk)
+    throw UserError(
+        describe(p.source, "walk",
+                 "a problem of one step (" + command + " solves one step per run)", "a walk block",
+                 "plan the walk with safeplan plan " + p.source + " --seed N, one seed at a time"));
+  return p;
+}
+
 }  // namespace safemotion

@@ -30,6 +30,11 @@ struct ProblemFlags {
   Problem apply(Problem p) const;
 };
 
+/// P unless it has a walk block: COMMAND (multistart, sweep) solves one step per run, and would
+/// otherwise report single steps for a file that asks for a walk. Throws UserError naming the
+/// file's walk key.
+const Problem& single_step(const Problem& p, const std::string& command);
+
 /// --allow-out-of-range-locks on COMMAND (also on the commands that read a trajectory file): a
 /// model.locks value outside the joint's URDF <limit> is otherwise a user error.
 void add_allow_out_of_range_locks(CLI::App& command, bool& allow);

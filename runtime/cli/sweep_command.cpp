@@ -63,7 +63,8 @@ YAML::Node with_values(const SweepFlags& f, const YAML::Node& doc,
 
 Problem parsed(const SweepFlags& f, const YAML::Node& doc) {
   const std::string& path = f.problem.problem_file;
-  return f.problem.apply(parse_problem(doc, path, problem_base_dir(path)));
+  return single_step(f.problem.apply(parse_problem(doc, path, problem_base_dir(path))),
+                     "safeplan sweep");
 }
 
 // Point VALUES' problem. The file itself parses, so a UserError here is the values': it names
