@@ -348,6 +348,9 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
     w.results[1] = certify_given(w.problems[1], second, image, given, options);
     w.certify_seconds += seconds_since(certifying);
     if (w.results[0].certified && w.results[1].certified) break;
+    // Headroom is for the image: a step 1 that is not certified itself (a classical plan, or a
+    // safe solve that stalled outside its rows) is reported as it is, not solved again.
+    if (!w.results[0].certified) break;
     std::string broke;
     solve = image_headroom(solve, first.model, pairing, w.results[1], spread, headroom, broke);
     retry_unspread = spread;
@@ -377,8 +380,8 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   w.certified = certified;
   w.exit_code = certified ? 0 : 1;
   std::string why;
-  for (size_t k = 0; k < w.results.size(); ++k)
-    if (!w.results[k].certified)
+  for (size_t k = 0; k < w.results.size(); ++k)  // step 1's reason first: step 2 is its image
+    if (!w.results[k].certified && why.empty())
       why = "step " + std::to_string(k + 1) + ": " + w.results[k].message;
   if (why.empty() && !problems.empty()) why = problems.front();
   w.message = std::to_string(steps) + " steps in " + number(duration) + " s, " +
