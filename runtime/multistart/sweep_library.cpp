@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "frontend/errors.hpp"
+#include "frontend/input_file.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::multistart {
@@ -83,11 +83,16 @@ void Library::check_best_files() {
     Point& p = points_[i];
     if (!p.best) continue;
     const std::string path = file_path(i);
-    std::ifstream in(path, std::ios::binary);
-    const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
-    const bool readable = in.good() || in.eof();
+    // Read as every input file is (docs/LIMITS.md): a pipe or a device planted in the library
+    // is refused, not read without end, and a document nested beyond the limit is not parsed.
+    nlohmann::json doc;
+    if (fs::exists(path)) {
+      const std::string text = read_input_file(path, "trajectory file", kMaxTrajectoryBytes);
+      check_json_depth(text, path, "(file)");
+      doc = nlohmann::json::parse(text, nullptr, false);
+    }
     const nlohmann::json* cost = nullptr;
-    if (readable && doc.is_object() && doc.contains("solver") && doc["solver"].is_object() &&
+    if (doc.is_object() && doc.contains("solver") && doc["solver"].is_object() &&
         doc["solver"].contains("cost"))
       cost = &doc["solver"]["cost"];
     const std::string expected = "the plan of point " + std::to_string(i) + "'s best run (seed " +

@@ -207,10 +207,17 @@ Problem image_headroom(const Problem& solve, const Model& model, const MirrorPai
     headroom["sole"] = headroom.value("sole", 0.0) + kHeadroomSole;
     return p;
   };
+  // Never looser than what this call has already lowered (p's limits, or SOLVE's).
+  const auto effort_now = [&](const ChainJoint& j) {
+    const auto it = p.limits.find(j.name);
+    return it != p.limits.end() && it->second.effort ? std::min(*it->second.effort, j.limits.effort)
+                                                     : j.limits.effort;
+  };
   const auto uniform = [&] {
     for (const ChainJoint& j : limited.joints)
       if (j.limits.effort > 0.0) {
-        p.limits[j.name].effort = j.limits.effort * (1.0 - kHeadroomEffort);
+        p.limits[j.name].effort =
+            std::min(effort_now(j), j.limits.effort * (1.0 - kHeadroomEffort));
         headroom["limits"][j.name]["effort"] = *p.limits[j.name].effort;
       }
     headroom["uniform"] = kHeadroomEffort;
@@ -234,7 +241,16 @@ Problem image_headroom(const Problem& solve, const Model& model, const MirrorPai
   for (const auto& [c, by] : excess) {
     const Constraint& row = image.constraints.at(static_cast<size_t>(c));
     if (row.kind == "zmp") {
+      // The sole's edges (zmp_sole[e]) move with the sole; a range row (zmp_x_max, ...) with
+      // its range.
       zmp = true;
+      for (auto [axis, range] : {std::pair{'x', &p.zmp_x}, std::pair{'y', &p.zmp_y}})
+        if (row.name.rfind(std::string("zmp_") + axis + "_", 0) == 0 && *range) {
+          (*range)->first += kHeadroomSole;
+          (*range)->second -= kHeadroomSole;
+          if (!((*range)->first < (*range)->second)) return uniform();
+          headroom["zmp_" + std::string(1, axis)] = {(*range)->first, (*range)->second};
+        }
       continue;
     }
     const auto it = index.find(row_joint(row));
@@ -287,7 +303,7 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   // Solve the step on the first sole and certify its mirror image on the other. A robot that is
   // not its own mirror image (the HOAP-3's chest is 0.9 mm off centre) can fail there; the step
   // is then solved again from where the last solve ended, with headroom for the rows the image
-  // broke (with_headroom; the first time spread to every torque, and without the spread if that
+  // broke (image_headroom; the first time spread to every torque, and without the spread if that
   // solve fails), up to kWalkPasses solves; both steps are certified with the real limits.
   w.results.resize(w.problems.size());
   const ModelWithKernels& first = kernels(w.problems[0]);
@@ -353,7 +369,7 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
     if (!w.results[0].certified) break;
     std::string broke;
     solve = image_headroom(solve, first.model, pairing, w.results[1], spread, headroom, broke);
-    retry_unspread = spread;
+    retry_unspread = spread && headroom.contains("spread");  // not when it fell back to uniform
     spread = false;
     w.image_failures.push_back("solve " + std::to_string(pass + 1) + "'s image broke " + broke);
   }

@@ -17,8 +17,8 @@
 // other sole, its own kernels) by the same rows as a plan (certify_given). A robot that is not
 // its own mirror image can fail there (the HOAP-3's chest is 0.9 mm off centre: the image of a
 // step whose torques touch their limits exceeds them by up to 3 %); step 1 is then solved again,
-// from where the last solve ended, with headroom for the rows the image broke (with_headroom in
-// walk.cpp), and both are certified with the real limits. Tried and rejected: a sequence of solves,
+// from where the last solve ended, with headroom for the rows the image broke (image_headroom
+// below), and both are certified with the real limits. Tried and rejected: a sequence of solves,
 // each from where the previous one ended, failed at the first exchange of feet (the greedy first
 // step ends with the body over its stance foot, from which the other foot cannot take the load at
 // rest); solving the other sole from the image reached the other sole's limits and failed on the
@@ -68,13 +68,15 @@ inline constexpr int kWalkPasses = 4;
 /// A torque or velocity row of joint J that the image broke by e makes the same limit of J's
 /// partner by PAIRING (the joint J mirrors) kHeadroomFactor e lower: the image's value there is
 /// the partner's, up to the robot's asymmetry. A broken ZMP row makes the stance sole
-/// kHeadroomSole smaller on every side. With SPREAD, every other effort limit is kHeadroomSpread
+/// kHeadroomSole smaller on every side (and a broken ZMP range row, zmp_x_max etc., its range
+/// kHeadroomSole narrower at both ends). With SPREAD, every other effort limit is kHeadroomSpread
 /// lower too: the asymmetry moves every stance torque, and a row at its limit that the image kept
 /// would break in the next solve's. Any other broken row, an image not certified for another
 /// reason, or a limit that would fall below half its value gives the uniform headroom: every
-/// effort limit kHeadroomEffort lower and the sole kHeadroomSole smaller. HEADROOM records what
-/// was tightened ({"limits": {joint: {"effort" | "velocity": value}}, "sole": metres, "spread"
-/// or "uniform"}), BROKE what the image broke, for the user.
+/// effort limit kHeadroomEffort lower (never above what is lowered already) and the sole
+/// kHeadroomSole smaller. HEADROOM records what was tightened ({"limits": {joint: {"effort" |
+/// "velocity": value}}, "sole": metres, "zmp_x" | "zmp_y": range, "spread" or "uniform"}),
+/// BROKE what the image broke, for the user.
 Problem image_headroom(const Problem& solve, const Model& model, const MirrorPairing& pairing,
                        const PlanResult& image, bool spread, nlohmann::ordered_json& headroom,
                        std::string& broke);

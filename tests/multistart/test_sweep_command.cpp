@@ -1,9 +1,10 @@
 // `safeplan sweep` end to end: classical 4, 5 and 6 cm steps (start and end moved together,
 // --with), two runs each on two workers: the library's index, its best plans (certified,
 // readable from the library), and a resume of a cut runs.csv that runs only what is missing and
-// gives the same index; a larger --runs-per-point extends it; other settings, a lost plan file
-// and bad flags are user errors that name them and leave nothing behind.
+// gives the same index; a larger --runs-per-point extends it; other settings, a lost plan file,
+// a pipe in its place and bad flags are user errors that name them and leave nothing behind.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -111,6 +112,14 @@ TEST(SweepCommand, WritesTheLibraryAndResumesIt) {
   EXPECT_NE(lost.err.find("point-0001.json: (file): expected the plan of point 1's best run"),
             std::string::npos)
       << lost.err;
+  EXPECT_EQ(file_text(runs_csv), before);
+  // A pipe planted in its place is refused as an input file, not read (which never ends).
+  ASSERT_EQ(::mkfifo((library + "/point-0001.json").c_str(), 0600), 0);
+  const Outcome pipe = safeplan(dir.path, sweep(library, 3));
+  EXPECT_EQ(pipe.code, 2) << pipe.err;
+  EXPECT_NE(pipe.err.find("point-0001.json: (file): expected a readable trajectory file"),
+            std::string::npos)
+      << pipe.err;
   EXPECT_EQ(file_text(runs_csv), before);
 }
 

@@ -1,8 +1,8 @@
 // The headroom a walk's step 1 is solved again with when its mirror image breaks rows on the
 // other sole (runtime/planner/walk.hpp, image_headroom): each broken torque or velocity row
 // tightens the mirrored joint's limit by kHeadroomFactor times its excess, a broken ZMP row
-// shrinks the stance sole, anything else gives the uniform headroom, and the real limits and
-// sole are never what is tightened in place.
+// shrinks the stance sole (and a range row its range), anything else gives the uniform headroom,
+// which never loosens a limit already lowered, and headroom adds up over solves.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -119,6 +119,32 @@ TEST(ImageHeadroom, HeadroomAddsUpOverSolves) {
   for (const ChainJoint& j : apply_limit_overrides(legs(), twice.limits, twice.source).joints)
     if (j.name == "l_knee") now = j.limits.velocity;
   EXPECT_NEAR(now, real - 2 * kHeadroomFactor * 0.1, 1e-12);
+}
+
+TEST(ImageHeadroom, TheUniformHeadroomNeverLoosensALimitAlreadyLowered) {
+  const Problem before = step();
+  Json headroom = Json::object();
+  std::string broke;
+  // The knee's row first (lowered by 1 N m), then a row only the uniform headroom answers.
+  const Problem after = image_headroom(
+      before, legs(), pairing(),
+      image({{"torque_min[r_knee]", "torque"}, {"swing_corner[0]", "clearance"}}, {0.5, 0.01}),
+      false, headroom, broke);
+  EXPECT_NEAR(effort(after, "l_knee"), effort(before, "l_knee") - 1.0, 1e-12);
+  EXPECT_NEAR(effort(after, "r_knee"), effort(before, "r_knee") * (1.0 - kHeadroomEffort), 1e-12);
+}
+
+TEST(ImageHeadroom, ABrokenZmpRangeRowNarrowsTheRange) {
+  Problem before = step();
+  before.zmp_y = std::pair{-0.03, 0.03};
+  Json headroom = Json::object();
+  std::string broke;
+  const Problem after = image_headroom(
+      before, legs(), pairing(), image({{"zmp_y_max", "zmp"}}, {0.001}), false, headroom, broke);
+  ASSERT_TRUE(after.zmp_y);
+  EXPECT_NEAR(after.zmp_y->first, -0.03 + kHeadroomSole, 1e-15);
+  EXPECT_NEAR(after.zmp_y->second, 0.03 - kHeadroomSole, 1e-15);
+  EXPECT_NE(after.sole, before.sole);
 }
 
 TEST(ImageHeadroom, AnyOtherBrokenRowGivesTheUniformHeadroom) {
