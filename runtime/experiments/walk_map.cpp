@@ -24,11 +24,12 @@ struct Family {
   const char* unit;
 };
 // In drawing order. The ZMP rows come in two forms with different units: the ratio -n / f_z
-// against the sole's range (metres), or the moment about an edge against f_z times its distance
-// (N m), the form a sole polygon uses (runtime/bound/constraints.cpp).
+// against the sole's range (metres), or free of the ratio, the ZMP's distance to a sole edge
+// times f_z and times the edge's length (its normal is the edge turned inwards, not a unit
+// vector: runtime/bound/constraints.cpp), N m^2.
 const Family kFamilies[] = {
     {"joint position", "rad"},        {"joint velocity", "rad/s"},   {"joint torque", "N m"},
-    {"ZMP in the sole", "N m"},       {"ZMP in its range", "m"},     {"normal force", "N"},
+    {"ZMP in the sole", "N m^2"},     {"ZMP in its range", "m"},     {"normal force", "N"},
     {"friction pyramid", "N"},        {"swing-sole clearance", "m"}, {"lift", "m"},
     {"other rows", "the rows' units"}};
 constexpr int kFamilyCount = sizeof(kFamilies) / sizeof(kFamilies[0]);
@@ -129,6 +130,12 @@ std::string map_data(const Json& scene) {
   return d.str();
 }
 
+/// A margin as drawn: one that is not a number (a row that could not be bounded) is broken, and
+/// drawn as the most negative there is; infinities are clamped (clamp_for_plot).
+double plotted(double margin) {
+  return clamp_for_plot(std::isnan(margin) ? -std::numeric_limits<double>::infinity() : margin);
+}
+
 std::string margins_data(const std::vector<std::vector<Tightest>>& m) {
   std::ostringstream d;
   d << "# The smallest margin (limit - guaranteed bound over the whole step) of each family of "
@@ -140,7 +147,8 @@ std::string margins_data(const std::vector<std::vector<Tightest>>& m) {
     bool any = false;
     for (size_t k = 0; k < m.size(); ++k)
       if (m[k][static_cast<size_t>(f)].present)
-        d << k + 1 << " " << exact(m[k][static_cast<size_t>(f)].margin) << "\n", any = true;
+        d << k + 1 << " " << exact(plotted(m[k][static_cast<size_t>(f)].margin)) << "\n",
+            any = true;
     end_block(d, !any);
   }
   return d.str();
@@ -198,10 +206,16 @@ std::string margins_script(const std::string& name, const std::vector<std::vecto
   for (const int f : drawn) {
     // The bars start at zero, whichever side their ends are on; equal bars get a range too.
     double lo = 0.0, hi = 0.0;
+    bool unbounded = false;  // a bar beyond the range: clipped, so the range shows its sign
     for (const auto& step : m)
-      if (const Tightest& t = step[static_cast<size_t>(f)]; t.present && std::isfinite(t.margin))
-        lo = std::min(lo, t.margin), hi = std::max(hi, t.margin);
+      if (const Tightest& t = step[static_cast<size_t>(f)]; t.present) {
+        if (std::isfinite(t.margin))
+          lo = std::min(lo, t.margin), hi = std::max(hi, t.margin);
+        else
+          unbounded = unbounded || !(t.margin > 0.0);
+      }
     if (!(hi > lo)) hi = lo + 1.0;
+    if (unbounded) lo = std::min(lo, -hi);
     g << "  set yrange [" << num(lo * 1.1) << ":" << num(hi * 1.1) << "]\n";
     g << "  set title \"" << gnuplot_literal(kFamilies[f].label) << " (" << kFamilies[f].unit
       << ")\" noenhanced\n"

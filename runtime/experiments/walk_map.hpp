@@ -11,12 +11,14 @@
 // NAME_margins.png/.svg: for each family of rows (joint position, velocity, torque, ZMP,
 // normal force, friction, swing-sole clearance, lift), the smallest margin of each step, limit
 // minus a guaranteed upper bound of the row over the whole step. The bounds are recomputed here
-// by planner::fine_bounds on the step's own rows rebuilt from its file (1,024 sub-intervals,
-// the Taylor form where the kernels have it), not copied from the file's certificate, so the
-// figure shows what holds whatever the file says; a negative margin is a broken row, drawn red.
+// by planner::fine_bounds on the rows rebuilt from the step's problem block (limits never looser
+// than the URDF's: planner::document_constraints; 1,024 sub-intervals, the Taylor form where
+// the kernels have it), not copied from the file's certificate, so a certificate's numbers are
+// not taken on trust (which rows the block states is verify's business); a negative margin is a
+// broken row, drawn red, and one that cannot be bounded is drawn as broken.
 //
-// NAME.dat holds the data of both (its header says which block is which), NAME.md the margins
-// as a table with the row that sets each, NAME.gp and NAME_margins.gp the scripts.
+// NAME.dat and NAME_margins.dat hold their data (each header says which block is which), NAME.md
+// the margins as a table with the row that sets each, NAME.gp and NAME_margins.gp the scripts.
 #pragma once
 
 #include <iosfwd>
