@@ -153,6 +153,9 @@ Command add_walk_map_experiment(CLI::App& experiment) {
                   "ZMP boxes: sub-intervals per certificate interval, at least")
       ->capture_default_str()
       ->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--splits", o->splits, "margins: sub-intervals of each step bounded")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 20));
   return {cmd, [o] { return run_walk_map(*o, std::cout); }};
 }
 

@@ -52,12 +52,14 @@ struct Tightest {
 };
 
 /// Per step and family, the smallest margin limit - guaranteed bound over the whole step.
-std::vector<std::vector<Tightest>> margins(const ViewInput& input) {
+std::vector<std::vector<Tightest>> margins(const ViewInput& input, int splits) {
   std::vector<std::vector<Tightest>> out;
   for (const ViewStep& step : input.steps) {
     const ExperimentTrajectory& t = step.t;
+    planner::FineSettings settings;
+    settings.splits = splits;
     const planner::FineBounds fine =
-        planner::fine_bounds(*t.mk.kernels, t.doc.trajectory, t.constraints, {});
+        planner::fine_bounds(*t.mk.kernels, t.doc.trajectory, t.constraints, settings);
     std::vector<Tightest> row(kFamilyCount);
     for (size_t c = 0; c < t.constraints.size(); ++c) {
       Tightest& f = row[static_cast<size_t>(family_of(t.constraints[c]))];
@@ -228,13 +230,14 @@ std::string margins_script(const std::string& name, const std::vector<std::vecto
 }
 
 std::string notes(const ViewInput& input, const Json& scene,
-                  const std::vector<std::vector<Tightest>>& m) {
+                  const std::vector<std::vector<Tightest>>& m, int splits) {
   std::ostringstream md;
   md << "# " << input.file << ": " << (input.walk ? "a walk of " : "") << m.size()
      << (m.size() == 1 ? " step, " : " steps, ") << fixed(input.duration(), 3) << " s\n\n"
      << "Smallest margin of each family of rows over each whole step (limit - guaranteed "
-        "bound, 1,024 sub-intervals, recomputed from the file's rows), and the row that sets "
-        "it:\n\n| rows |";
+        "bound, "
+     << splits
+     << " sub-intervals, recomputed from the file's rows), and the row that sets it:\n\n| rows |";
   for (size_t k = 0; k < m.size(); ++k)
     md << " step " << k + 1 << " (" << scene["steps"][k]["root"].get<std::string>() << ") |";
   md << "\n|---|";
@@ -273,10 +276,11 @@ int run_walk_map(const WalkMapOptions& o, std::ostream& out) {
   if (o.output_dir.empty()) throw UserError("walk-map: expected the output directory (-o DIR)");
   if (o.samples < 2) throw UserError("--samples: expected at least 2 per step");
   if (o.box_splits < 1) throw UserError("--box-splits: expected at least 1");
+  if (o.splits < 1) throw UserError("--splits: expected at least 1");
   const ViewInput input = read_view_input(o.input, KernelNeeds{true});
   const Json scene = view_scene(input, {o.samples, o.box_splits});
-  const auto m = margins(input);
-  const std::string md = notes(input, scene, m);
+  const auto m = margins(input, o.splits);
+  const std::string md = notes(input, scene, m, o.splits);
   out << md;
   const std::string margins_name = o.name + "_margins";
   write_outputs(

@@ -12,10 +12,10 @@
 // normal force, friction, swing-sole clearance, lift), the smallest margin of each step, limit
 // minus a guaranteed upper bound of the row over the whole step. The bounds are recomputed here
 // by planner::fine_bounds on the rows rebuilt from the step's problem block (limits never looser
-// than the URDF's: planner::document_constraints; 1,024 sub-intervals, the Taylor form where
-// the kernels have it), not copied from the file's certificate, so a certificate's numbers are
-// not taken on trust (which rows the block states is verify's business); a negative margin is a
-// broken row, drawn red, and one that cannot be bounded is drawn as broken.
+// than the URDF's: planner::document_constraints; 1,024 sub-intervals unless --splits says, the
+// Taylor form where the kernels have it), not copied from the file's certificate, so a
+// certificate's numbers are not taken on trust (which rows the block states is verify's business);
+// a negative margin is a broken row, drawn red, and one that cannot be bounded is drawn as broken.
 //
 // NAME.dat and NAME_margins.dat hold their data (each header says which block is which), NAME.md
 // the margins as a table with the row that sets each, NAME.gp and NAME_margins.gp the scripts.
@@ -32,6 +32,7 @@ struct WalkMapOptions {
   std::string name = "walk_map";
   int samples = 200;    // ZMP samples per step, both ends included
   int box_splits = 64;  // the ZMP boxes' sub-intervals per certificate interval, at least
+  int splits = 1024;    // the margins' bounds: uniform sub-intervals of each step (as verify's)
 };
 
 /// Writes the outputs (all or nothing) and prints the margins table to OUT. Throws UserError on

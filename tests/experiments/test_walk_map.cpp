@@ -73,8 +73,8 @@ class WalkMap : public ::testing::Test {
 TEST_F(WalkMap, DrawsTheWalkAndBoundsEveryStepAgain) {
   const Json placements = Json::array({{{"xyz", {0.0, 0.0, 0.0}}}, {{"xyz", {0.2, 0.1, 0.0}}}});
   const std::string file = walk("walk.json", Json::array({step(), step()}), placements);
-  const Outcome r = safeplan(
-      dir.path, {"experiment", "walk-map", file, "-o", dir.path + "/out", "--samples", "21"});
+  const Outcome r = safeplan(dir.path, {"experiment", "walk-map", file, "-o", dir.path + "/out",
+                                        "--samples", "21", "--splits", "128"});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string out = dir.path + "/out/";
   for (const char* f : {"walk_map", "walk_map_margins"}) {
@@ -123,7 +123,8 @@ TEST_F(WalkMap, AStepThreeTimesFasterIsShownBroken) {
   fast["duration"] = fast["duration"].get<double>() / 3.0;
   const std::string file =
       walk("fast.json", Json::array({fast}), Json::array({{{"xyz", {0.0, 0.0, 0.0}}}}));
-  const Outcome r = safeplan(dir.path, {"experiment", "walk-map", file, "-o", dir.path + "/out"});
+  const Outcome r = safeplan(
+      dir.path, {"experiment", "walk-map", file, "-o", dir.path + "/out", "--splits", "64"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("**A row is broken**"), std::string::npos) << r.out;
   const std::map<int, std::string> labels = family_labels(dir.path + "/out/walk_map_margins.dat");
