@@ -38,6 +38,17 @@ void add_plan_pair_options(CLI::App* cmd, Options& o) {
       ->check(CLI::Range(1, kMaxTaylorOrder));
 }
 
+/// The options view and walk-map share: the scene's instants per step and its ZMP boxes.
+void add_scene_options(CLI::App* cmd, ViewSettings& s) {
+  cmd->add_option("--samples", s.samples, "instants per step, both ends included")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--box-splits", s.box_splits,
+                  "ZMP boxes: sub-intervals per certificate interval, at least")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 16));
+}
+
 }  // namespace
 
 Command add_zmp_history_experiment(CLI::App& experiment) {
@@ -121,13 +132,7 @@ Command add_view_experiment(CLI::App& experiment) {
       "  safeplan experiment view step.json -o step.html && chromium step.html");
   cmd->add_option("FILE", o->input, "trajectory or walk document (JSON)")->required();
   cmd->add_option("-o", o->output, "the page to write (HTML)")->required();
-  cmd->add_option("--samples", o->settings.samples, "instants per step, both ends included")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 100000));
-  cmd->add_option("--box-splits", o->settings.box_splits,
-                  "ZMP boxes: sub-intervals per certificate interval, at least")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1 << 16));
+  add_scene_options(cmd, o->settings);
   return {cmd, [o] { return run_view(*o, std::cout); }};
 }
 
@@ -146,13 +151,7 @@ Command add_walk_map_experiment(CLI::App& experiment) {
   cmd->add_option("FILE", o->input, "walk or trajectory document (JSON)")->required();
   cmd->add_option("-o", o->output_dir, "write the figures here")->required();
   cmd->add_option("--name", o->name, "output file stem")->capture_default_str();
-  cmd->add_option("--samples", o->samples, "ZMP samples per step, both ends included")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 100000));
-  cmd->add_option("--box-splits", o->box_splits,
-                  "ZMP boxes: sub-intervals per certificate interval, at least")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1 << 16));
+  add_scene_options(cmd, o->settings);
   cmd->add_option("--splits", o->splits, "margins: sub-intervals of each step bounded")
       ->capture_default_str()
       ->check(CLI::Range(1, 1 << 20));

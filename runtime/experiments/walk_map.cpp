@@ -274,11 +274,11 @@ std::string notes(const ViewInput& input, const Json& scene,
 int run_walk_map(const WalkMapOptions& o, std::ostream& out) {
   check_output_name(o.name);
   if (o.output_dir.empty()) throw UserError("walk-map: expected the output directory (-o DIR)");
-  if (o.samples < 2) throw UserError("--samples: expected at least 2 per step");
-  if (o.box_splits < 1) throw UserError("--box-splits: expected at least 1");
+  if (o.settings.samples < 2) throw UserError("--samples: expected at least 2 per step");
+  if (o.settings.box_splits < 1) throw UserError("--box-splits: expected at least 1");
   if (o.splits < 1) throw UserError("--splits: expected at least 1");
   const ViewInput input = read_view_input(o.input, KernelNeeds{true});
-  const Json scene = view_scene(input, {o.samples, o.box_splits});
+  const Json scene = view_scene(input, o.settings);
   const auto m = margins(input, o.splits);
   const std::string md = notes(input, scene, m, o.splits);
   out << md;

@@ -24,15 +24,16 @@
 #include <iosfwd>
 #include <string>
 
+#include "runtime/experiments/view_scene.hpp"
+
 namespace safemotion::experiments {
 
 struct WalkMapOptions {
   std::string input;       // walk or trajectory document
   std::string output_dir;  // required
   std::string name = "walk_map";
-  int samples = 200;    // ZMP samples per step, both ends included
-  int box_splits = 64;  // the ZMP boxes' sub-intervals per certificate interval, at least
-  int splits = 1024;    // the margins' bounds: uniform sub-intervals of each step (as verify's)
+  ViewSettings settings;  // the scene's samples per step and ZMP boxes, as the 3-D view's
+  int splits = 1024;      // the margins' bounds: uniform sub-intervals of each step (as verify's)
 };
 
 /// Writes the outputs (all or nothing) and prints the margins table to OUT. Throws UserError on
