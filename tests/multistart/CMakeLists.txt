@@ -30,6 +30,9 @@ if(SAFEMOTION_HAVE_MPI AND MPIEXEC_EXECUTABLE)
                              SAFEPLAN_BINARY="$<TARGET_FILE:safeplan>"
                              MPIEXEC_BINARY="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_multistart_mpi safeplan)
+  # One mpirun at a time: two jobs of 3 ranks at once on 2 cores, beside each other, once left
+  # mpirun waiting for ever on the ranks of a job whose rank 1 the fault test had killed. The
+  # timeout turns any such hang into a failure that names the test, not a stalled suite.
   gtest_discover_tests(test_multistart_mpi TEST_PREFIX "multistart." DISCOVERY_MODE PRE_TEST
-                       PROPERTIES LABELS mpi)
+                       PROPERTIES LABELS mpi RESOURCE_LOCK mpirun TIMEOUT 300)
 endif()

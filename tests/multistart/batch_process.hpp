@@ -21,6 +21,30 @@ inline std::string file_text(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+/// `safeplan sweep` of PROBLEM's classical 4, 5 and 6 cm steps (start and end moved together by
+/// --with), RUNS runs per point, the dense check on 2,000 samples, into LIBRARY, then MORE. The
+/// --set and --with values are arguments 5 and 7.
+inline std::vector<std::string> three_step_sweep(const std::string& problem,
+                                                 const std::string& library, int runs,
+                                                 const std::vector<std::string>& more = {}) {
+  std::vector<std::string> args = {"sweep",
+                                   problem,
+                                   "--method",
+                                   "classical",
+                                   "--set",
+                                   "boundary.end.x=0.04:0.06:0.01",
+                                   "--with",
+                                   "boundary.start.x=-0.04:-0.06:-0.01",
+                                   "--runs-per-point",
+                                   std::to_string(runs),
+                                   "--samples",
+                                   "2000",
+                                   "-o",
+                                   library};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::size_t at = 0;

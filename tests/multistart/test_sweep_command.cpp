@@ -22,27 +22,11 @@ namespace fs = std::filesystem;
 
 const std::string kProblem = std::string(SAFEMOTION_SOURCE_DIR) + "/models/hoap3/step5cm.yaml";
 
-// Three classical step lengths (about 0.5 s a run), the dense check on 2,000 samples.
+// Three classical step lengths (about 0.5 s a run) on two workers.
 std::vector<std::string> sweep(const std::string& library, int runs,
                                std::vector<std::string> more = {}) {
-  std::vector<std::string> args = {"sweep",
-                                   kProblem,
-                                   "--method",
-                                   "classical",
-                                   "--set",
-                                   "boundary.end.x=0.04:0.06:0.01",
-                                   "--with",
-                                   "boundary.start.x=-0.04:-0.06:-0.01",
-                                   "--runs-per-point",
-                                   std::to_string(runs),
-                                   "--jobs",
-                                   "2",
-                                   "--samples",
-                                   "2000",
-                                   "-o",
-                                   library};
-  args.insert(args.end(), more.begin(), more.end());
-  return args;
+  more.insert(more.begin(), {"--jobs", "2"});
+  return three_step_sweep(kProblem, library, runs, more);
 }
 
 TEST(SweepCommand, WritesTheLibraryAndResumesIt) {
