@@ -7,6 +7,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(safemotion_planner
   boundary.cpp
   nlp.cpp
+  joined_nlp.cpp
   setup.cpp
   initial_guess.cpp
   dense_bfgs.cpp

@@ -36,7 +36,7 @@ double to_ipopt(double bound) {
 
 class PlannerTnlp : public Ipopt::TNLP {
  public:
-  PlannerTnlp(PlannerNlp& nlp, const std::vector<double>& x0, const IpoptSettings& settings,
+  PlannerTnlp(SolverNlp& nlp, const std::vector<double>& x0, const IpoptSettings& settings,
               SolveOutcome& out)
       : nlp_(nlp), x0_(x0), settings_(settings), out_(out) {
     nlp_.constraint_bounds(g_lo_, g_hi_);
@@ -251,7 +251,7 @@ class PlannerTnlp : public Ipopt::TNLP {
     best_x_.assign(x, x + n);
   }
 
-  PlannerNlp& nlp_;
+  SolverNlp& nlp_;
   const std::vector<double>& x0_;
   const IpoptSettings& settings_;
   SolveOutcome& out_;
@@ -395,7 +395,7 @@ bool set_option(Ipopt::IpoptApplication& app, const std::string& name, const std
   return o.SetStringValue(name, value);
 }
 
-SolveOutcome solve_once(PlannerNlp& nlp, const std::vector<double>& x0,
+SolveOutcome solve_once(SolverNlp& nlp, const std::vector<double>& x0,
                         const IpoptSettings& settings) {
   std::lock_guard<std::mutex> lock(solver_mutex());
   SolveOutcome out;
@@ -436,7 +436,7 @@ bool restartable(const SolveOutcome& out) {
 
 }  // namespace
 
-SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
+SolveOutcome solve_with_ipopt(SolverNlp& nlp, const std::vector<double>& x0,
                               const IpoptSettings& settings) {
   SolveOutcome out = solve_once(nlp, x0, settings);
   for (int r = 1; r <= settings.restarts && restartable(out); ++r) {

@@ -1,4 +1,5 @@
-// Solving a PlannerNlp with Ipopt through a TNLP (Debian's Ipopt 3.11.9 with MUMPS).
+// Solving a SolverNlp (one PlannerNlp, or a JoinedNlp of several) with Ipopt through a TNLP
+// (Debian's Ipopt 3.11.9 with MUMPS).
 //
 // Options: the Hessian of the Lagrangian from a dense damped BFGS model of ours
 // (hessian_approximation exact, dense_bfgs.hpp) or Ipopt's limited-memory one (history from the
@@ -19,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/planner/nlp.hpp"
+#include "runtime/planner/solver_nlp.hpp"
 
 namespace safemotion::planner {
 
@@ -91,7 +92,7 @@ std::vector<std::pair<std::string, std::string>> ipopt_options(const IpoptSettin
 nlohmann::ordered_json ipopt_options_json(const IpoptSettings& settings);
 
 /// Solves NLP from X0. Never throws for solver failures (they are in the status).
-SolveOutcome solve_with_ipopt(PlannerNlp& nlp, const std::vector<double>& x0,
+SolveOutcome solve_with_ipopt(SolverNlp& nlp, const std::vector<double>& x0,
                               const IpoptSettings& settings);
 
 }  // namespace safemotion::planner

@@ -38,6 +38,7 @@
 #include "runtime/bound/constraints.hpp"
 #include "runtime/bound/interval_bound.hpp"
 #include "runtime/planner/boundary.hpp"
+#include "runtime/planner/solver_nlp.hpp"
 #include "runtime/problem/problem.hpp"
 #include "runtime/trajectory/trajectory.hpp"
 
@@ -81,7 +82,7 @@ struct InequalityRow {
 /// Gauss-Legendre nodes and weights on [0, 1] (N points, exact for degree 2N - 1).
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
 
-class PlannerNlp {
+class PlannerNlp : public SolverNlp {
  public:
   /// Throws std::invalid_argument on an inconsistent spec (joint counts, discretisation).
   PlannerNlp(const KernelSet& kernels, NlpSpec spec);
@@ -92,30 +93,30 @@ class PlannerNlp {
   const KernelSet& kernels() const { return kernels_; }
   const std::vector<InequalityRow>& rows() const { return rows_; }
 
-  int num_variables() const { return map_.num_parameters(); }
+  int num_variables() const override { return map_.num_parameters(); }
   int num_equalities() const { return static_cast<int>(spec_.equalities.size()); }
   int num_inequalities() const { return static_cast<int>(rows_.size()); }
-  int num_constraints() const { return num_equalities() + num_inequalities(); }
+  int num_constraints() const override { return num_equalities() + num_inequalities(); }
 
   /// Bounds on X (infinite where unbounded) and on the constraint rows: equalities [0, 0],
   /// inequalities [-inf, limit].
-  void variable_bounds(std::vector<double>& lo, std::vector<double>& hi) const;
-  void constraint_bounds(std::vector<double>& lo, std::vector<double>& hi) const;
+  void variable_bounds(std::vector<double>& lo, std::vector<double>& hi) const override;
+  void constraint_bounds(std::vector<double>& lo, std::vector<double>& hi) const override;
 
   /// The cost at x and its gradient (num_variables entries). False when x gives no trajectory or
   /// the value is not finite.
-  bool cost(const double* x, double& value, double* gradient);
+  bool cost(const double* x, double& value, double* gradient) override;
 
   /// Every row's value at x (num_constraints entries). False when x gives no trajectory or a
   /// value is not finite (an unbounded enclosure).
-  bool constraints(const double* x, double* g);
+  bool constraints(const double* x, double* g) override;
   /// The dense Jacobian at x, row-major (num_constraints x num_variables).
   bool jacobian(const double* x, double* jac);
   /// The structural nonzeros (row, column), row by row in increasing column order, and the
   /// Jacobian's values there (jacobian_structure().size() entries). Entries outside the
   /// structure are exactly 0.
-  const std::vector<std::pair<int, int>>& jacobian_structure() const { return structure_; }
-  bool jacobian_values(const double* x, double* values);
+  const std::vector<std::pair<int, int>>& jacobian_structure() const override { return structure_; }
+  bool jacobian_values(const double* x, double* values) override;
 
   /// Where each inequality row's gradient is taken at x (the grid point, or the middle of the
   /// worst sub-interval), after constraints(x).

@@ -7,6 +7,7 @@
 
 #include "codegen/model_hash.hpp"
 #include "frontend/errors.hpp"
+#include "runtime/planner/joined_nlp.hpp"
 #include "runtime/planner/setup.hpp"
 
 namespace safemotion::planner {
@@ -84,6 +85,10 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
               {"change", settings.stall_change},
               {"hover", settings.stall_hover},
               {"mu", settings.stall_mu}}}};
+  if (r.image_inequalities > 0)
+    j["image_inequalities"] = {
+        {"rows", r.image_inequalities},
+        {"note", "the rows of the step's mirror image on the other sole, held by the same solve"}};
   if (r.classical_start) {
     const SolveOutcome& c = *r.classical_start;
     j["start"] = {{"method", "classical"}, {"grid", problem.discretisation.grid},
@@ -176,6 +181,79 @@ void finish_plan(PlanResult& r, const Problem& problem, const ModelWithKernels& 
   r.document = std::move(doc);
 }
 
+/// IMAGE's variables as a signed selection of STEP's: for each, the variable of STEP (and its
+/// sign) that MAP of STEP's trajectory makes it. Found from unit vectors, which the map (a signed
+/// permutation of control points) carries exactly; anything else is refused, as is an image
+/// whose own end conditions would not reproduce the mapped control points.
+JoinedPart image_part(PlannerNlp& step, PlannerNlp& image,
+                      const std::function<Trajectory(const Trajectory&)>& map) {
+  const size_t n = static_cast<size_t>(step.num_variables());
+  const size_t m = static_cast<size_t>(image.num_variables());
+  std::vector<double> x(n, 0.0);
+  x[CyclicMap::kDurationIndex] = 1.0;
+  const auto image_of = [&] {
+    const Trajectory t = map(step.trajectory(x.data()));
+    std::vector<double> p = image.map().to_parameters(t);
+    std::vector<std::vector<double>> points;
+    for (int i = 0; i < t.num_joints(); ++i) points.push_back(t.control_points(i));
+    if (image.map().control_points(p) != points || t.duration() != x[CyclicMap::kDurationIndex])
+      throw InternalError("plan: the image's end conditions do not hold on the mapped step");
+    return p;
+  };
+  const std::vector<double> base = image_of();
+  JoinedPart part{&image, std::vector<int>(m, -1), std::vector<double>(m, 0.0), 0.0, false};
+  part.index[CyclicMap::kDurationIndex] = CyclicMap::kDurationIndex;
+  part.sign[CyclicMap::kDurationIndex] = 1.0;
+  for (size_t j = 1; j < n; ++j) {
+    x[j] = 1.0;
+    const std::vector<double> moved = image_of();
+    x[j] = 0.0;
+    for (size_t k = 1; k < m; ++k) {
+      const double d = moved[k] - base[k];
+      if (d == 0.0) continue;
+      if ((d != 1.0 && d != -1.0) || part.index[k] != -1)
+        throw InternalError("plan: the image is not a signed selection of the step's variables");
+      part.index[k] = static_cast<int>(j);
+      part.sign[k] = d;
+    }
+  }
+  if (std::find(part.index.begin(), part.index.end(), -1) != part.index.end())
+    throw InternalError("plan: an image variable follows from none of the step's");
+  return part;
+}
+
+/// The image's rows for the solver, as plan() builds the step's (the real limits tightened by
+/// the margin): those that depend on the dynamics (torques, the ZMP, the contact force), where a
+/// robot that is not its own mirror image differs between the two soles. The image's kinematic
+/// rows are the step's own rows again when the legs mirror each other: duplicated active rows
+/// would leave the solver's multipliers undetermined (tried: the classical start then wandered
+/// for 600 iterations).
+PlannerNlp image_nlp(const PlanOptions::Image& image, const Problem& step) {
+  const Problem& p = *image.problem;
+  const KernelSet& kernels = *image.mk->kernels;
+  check_problem_against_model(p, kernels);
+  const Model model = apply_limit_overrides(image.mk->model, p.limits, p.source);
+  std::vector<Constraint> rows;
+  for (Constraint& c : build_constraints(model, kernels, problem_constraint_options(p, model)))
+    if (c.kind == "torque" || c.kind == "zmp" || c.kind == "contact") rows.push_back(std::move(c));
+  return PlannerNlp(kernels, make_nlp_spec(p, model, tightened(rows, step.solver.margin),
+                                           boundary_equalities(p, model, kernels)));
+}
+
+/// Solves NLP from START, with the image's rows (PlanOptions::image) held beside its own when
+/// IMAGE is set: one joined program over the step's variables.
+SolveOutcome solve_step(PlannerNlp& nlp, PlannerNlp* image,
+                        const std::function<Trajectory(const Trajectory&)>& map,
+                        const std::vector<double>& start, const IpoptSettings& settings) {
+  if (!image) return solve_with_ipopt(nlp, start, settings);
+  std::vector<int> all(static_cast<size_t>(nlp.num_variables()));
+  for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  JoinedNlp joined(
+      nlp.num_variables(),
+      {{&nlp, all, std::vector<double>(all.size(), 1.0), 1.0, true}, image_part(nlp, *image, map)});
+  return solve_with_ipopt(joined, start, settings);
+}
+
 }  // namespace
 
 Json safe_discretisation_json(const Discretisation& d) {
@@ -216,6 +294,8 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   settings.verbose = options.verbose;
   settings.extra_options = options.ipopt_options;
   std::vector<double> start = r.x0;
+  const std::optional<PlanOptions::Image>& image = options.image;
+  const auto map = image ? image->map : std::function<Trajectory(const Trajectory&)>();
   if (problem.solver.classical_start && problem.discretisation.method == MethodKind::Safe) {
     Problem classical = problem;
     classical.discretisation.method = MethodKind::Classical;
@@ -225,7 +305,10 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
     r.classical_start = solve_with_ipopt(grid, r.x0, settings);
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }
-  r.solve = solve_with_ipopt(nlp, start, settings);
+  std::optional<PlannerNlp> image_rows;
+  if (image) image_rows.emplace(image_nlp(*image, problem));
+  r.solve = solve_step(nlp, image_rows ? &*image_rows : nullptr, map, start, settings);
+  r.image_inequalities = image_rows ? image_rows->num_inequalities() : 0;
   r.counters = nlp.counters();
   r.status = r.solve.status;
   ModelReference ref = problem.model;

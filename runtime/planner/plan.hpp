@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -43,6 +44,17 @@ struct PlanOptions {
   /// random guess from the problem's seed; it must have the problem's degree, control points
   /// and the chain's joints.
   std::optional<Trajectory> initial;
+  /// Another step whose rows the same solve holds: PROBLEM's rows on MK, evaluated on MAP of the
+  /// trajectory (a walk's mirror image of the step on the other sole, walk.hpp). MAP must be a
+  /// signed selection of the control points (a mirror), keeping the duration; the solve's cost
+  /// and equalities are the planned step's alone, and the plan's certificate covers its rows
+  /// only: the image is certified on its own (certify_given).
+  struct Image {
+    const Problem* problem = nullptr;
+    const ModelWithKernels* mk = nullptr;
+    std::function<Trajectory(const Trajectory&)> map;
+  };
+  std::optional<Image> image;
 };
 
 struct PlanResult {
@@ -62,6 +74,7 @@ struct PlanResult {
   std::vector<Violation> failed_violations;  // the five largest, relative to max(1, |limit|)
   SolveOutcome solve;
   std::optional<SolveOutcome> classical_start;  // solver.start: classical, for a safe solve
+  int image_inequalities = 0;  // the image's rows the solve also held (PlanOptions::image)
   NlpCounters counters;
   std::vector<double> x0;
   BoundaryChoice boundary;

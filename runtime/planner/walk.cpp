@@ -309,6 +309,15 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   const ModelWithKernels& first = kernels(w.problems[0]);
   const MirrorPairing pairing = problem_mirror_pairing(w.problems[0], first.model);
   PlanOptions attempt = options;
+  if (w.problems.size() == 2) {
+    // The image's rows are held by the same solve (PlanOptions::image): its certificate then
+    // fails only where the robot is not its own mirror image by more than the margin.
+    const ModelWithKernels& second = kernels(w.problems[1]);
+    attempt.image = PlanOptions::Image{
+        &w.problems[1], &second, [&first, &pairing, &second, &walk](const Trajectory& t) {
+          return mirrored_step(t, first.model, pairing, second.model, walk.source);
+        }};
+  }
   Problem solve = w.problems[0], solved = solve;  // solved: the last one that gave a trajectory
   Json headroom = Json::object(), solved_headroom = headroom;
   bool spread = true;           // the first headroom spreads to the rows the image kept
