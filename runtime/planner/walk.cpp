@@ -300,9 +300,9 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   const int steps = walk.walk.value_or(WalkSettings{}).steps;
   w.problems = {walk_step_problem(walk, 0), walk_step_problem(walk, 1)};
   if (steps == 1) w.problems.pop_back();
-  // Solve the step on the first sole and certify its mirror image on the other. A robot that is
-  // not its own mirror image (the HOAP-3's chest is 0.9 mm off centre) can fail there; the step
-  // is then solved again from where the last solve ended, with headroom for the rows the image
+  // Solve the step on the first sole, holding its image's dynamic rows on the other, and certify
+  // the image there. A robot whose legs are not mirror images can still fail there; the step is
+  // then solved again from where the last solve ended, with headroom for the rows the image
   // broke (image_headroom; the first time spread to every torque, and without the spread if that
   // solve fails), up to kWalkPasses solves; both steps are certified with the real limits.
   w.results.resize(w.problems.size());

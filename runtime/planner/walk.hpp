@@ -16,9 +16,11 @@
 // k again, one stride further on. The mirror image is certified on its own chain (rooted at the
 // other sole, its own kernels) by the same rows as a plan (certify_given). A robot that is not
 // its own mirror image can fail there (the HOAP-3's chest is 0.9 mm off centre: the image of a
-// step whose torques touch their limits exceeds them by up to 3 %); step 1 is then solved again,
-// from where the last solve ended, with headroom for the rows the image broke (image_headroom
-// below), and both are certified with the real limits. Tried and rejected: a sequence of solves,
+// step solved alone exceeds torque limits by up to 3 %), so step 1's safe solve holds the image's
+// dynamic rows too (PlanOptions::image: torques, ZMP, contact, on the other sole's chain). If the
+// image still fails, step 1 is solved again, from where the last solve ended, with headroom for
+// the rows the image broke (image_headroom below), and both are certified with the real limits.
+// Tried and rejected: a sequence of solves,
 // each from where the previous one ended, failed at the first exchange of feet (the greedy first
 // step ends with the body over its stance foot, from which the other foot cannot take the load at
 // rest); solving the other sole from the image reached the other sole's limits and failed on the
