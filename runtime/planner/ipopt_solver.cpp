@@ -339,7 +339,12 @@ std::vector<std::pair<std::string, std::string>> ipopt_options(const IpoptSettin
       {"mu_strategy", "adaptive"},
       {"nlp_scaling_method", "gradient-based"},
       {"bound_relax_factor", "0"},
-      {"mumps_pivot_order", std::to_string(s.mumps_pivot_order)}};
+      {"mumps_pivot_order", std::to_string(s.mumps_pivot_order)},
+      // MUMPS's workspace: 100 % above its estimate instead of Ipopt's 1000 %. The same
+      // factorisations and iterates to the bit (docs/PERFORMANCE.md, issue 15 part 2), without
+      // touching ten times the memory at every one: the 12-joint step's solve takes 14 % less
+      // time. Ipopt enlarges the workspace itself if MUMPS ever reports it too small.
+      {"mumps_mem_percent", "100"}};
   if (s.stall_iterations > 0) {
     // Stop on a stalled objective once feasible (safe rows are not differentiable where the
     // maximum moves between sub-intervals or is flat): "solved_to_acceptable_level".
