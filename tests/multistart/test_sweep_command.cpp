@@ -57,20 +57,26 @@ TEST(SweepCommand, WritesTheLibraryAndResumesIt) {
     previous = plan["duration"];
   }
 
-  // Cut in the middle of the fourth run, the index gone: the rerun does the other three.
+  // A sweep cut while it wrote the fourth run's row, the index gone: the rerun does the other
+  // three and gives the same index. Made as a real interruption leaves it (one run per point
+  // done, a partial line after them): cutting complete rows out of the library above could drop
+  // the row of a run whose plan file is already its point's best, which no interruption does
+  // (a run's row is written before its file).
   const std::string runs_csv = library + "/runs.csv";
-  const std::vector<std::string> rows = lines_of(file_text(runs_csv));
-  ASSERT_EQ(rows.size(), 8u);
-  std::string kept;
-  for (int i = 0; i < 5; ++i) kept += rows[i] + "\n";
-  std::ofstream(runs_csv, std::ios::binary) << kept << rows[5].substr(0, 20);
-  fs::remove(library + "/index.csv");
-  const Outcome resumed = safeplan(dir.path, sweep(library, 2));
+  ASSERT_EQ(lines_of(file_text(runs_csv)).size(), 8u);  // settings, header, 6 runs
+  const std::string cut = dir.path + "/cut";
+  const Outcome one_run = safeplan(dir.path, sweep(cut, 1));
+  ASSERT_EQ(one_run.code, 0) << one_run.err;
+  const std::string cut_csv = cut + "/runs.csv", kept = file_text(cut_csv);
+  std::ofstream(cut_csv, std::ios::binary | std::ios::app)
+      << lines_of(file_text(runs_csv)).back().substr(0, 20);
+  fs::remove(cut + "/index.csv");
+  const Outcome resumed = safeplan(dir.path, sweep(cut, 2));
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("discarded its last line"), std::string::npos) << resumed.err;
   EXPECT_NE(resumed.err.find("3 of the 6 runs are in"), std::string::npos) << resumed.err;
-  EXPECT_EQ(file_text(runs_csv).substr(0, kept.size()), kept);
-  EXPECT_EQ(lines_of(file_text(library + "/index.csv")), index);
+  EXPECT_EQ(file_text(cut_csv).substr(0, kept.size()), kept);
+  EXPECT_EQ(lines_of(file_text(cut + "/index.csv")), index);
 
   // A third run per point extends it.
   const Outcome extended = safeplan(dir.path, sweep(library, 3));
