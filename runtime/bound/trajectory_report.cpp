@@ -134,9 +134,12 @@ ConstraintOptions constraint_options(const Json& doc, const std::string& source)
       o.swing_flat_end = flag("end");
     }
     // Derived from the file's own conditions like the planner derives it, never read from it.
+    // A turning walk's step states that both its ends are exchanges of feet, flat at both.
     const bool cyclic = p.contains("cyclic") && p["cyclic"].is_string() &&
                         (p["cyclic"] == "mirror" || p["cyclic"] == "periodic");
-    if (cyclic && o.swing_flat_start) o.swing_ground_band = kFlatBand;
+    const bool exchange = p.contains("exchange_ends") && p["exchange_ends"] == true &&
+                          o.swing_flat_start && o.swing_flat_end;
+    if ((cyclic && o.swing_flat_start) || exchange) o.swing_ground_band = kFlatBand;
   }
   if (p.contains("clearance")) {
     if (!p["clearance"].is_number())

@@ -15,6 +15,7 @@ add_library(safemotion_planner
   certify.cpp
   continuity.cpp
   walk.cpp
+  step_pair.cpp
   integrity.cpp
   plan.cpp
   step_figures.cpp

@@ -256,6 +256,20 @@ SolveOutcome solve_step(PlannerNlp& nlp, PlannerNlp* image,
 
 }  // namespace
 
+IpoptSettings solver_settings(const Problem& problem, int variables, const PlanOptions& options) {
+  IpoptSettings settings;
+  settings.tol = problem.solver.tol;
+  settings.max_iterations = problem.solver.max_iterations;
+  settings.memory = std::min(100, std::max(6, 2 * variables));
+  settings.stall_iterations = kStallIterations;
+  settings.stall_change = problem.solver.stall_change;
+  settings.stall_hover = problem.solver.stall_hover;
+  settings.restarts = problem.solver.restarts;
+  settings.verbose = options.verbose;
+  settings.extra_options = options.ipopt_options;
+  return settings;
+}
+
 Json safe_discretisation_json(const Discretisation& d) {
   Json j = {{"intervals", d.intervals}, {"form", d.form}};
   if (d.form == "taylor") j["order"] = d.order;
@@ -283,16 +297,7 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
       make_nlp_spec(problem, model, tightened(r.constraints, problem.solver.margin), r.boundary));
   r.x0 = options.initial ? nlp.map().to_parameters(*options.initial)
                          : initial_guess(nlp, model, problem, problem.seed);
-  IpoptSettings settings;
-  settings.tol = problem.solver.tol;
-  settings.max_iterations = problem.solver.max_iterations;
-  settings.memory = std::min(100, std::max(6, 2 * nlp.num_variables()));
-  settings.stall_iterations = kStallIterations;
-  settings.stall_change = problem.solver.stall_change;
-  settings.stall_hover = problem.solver.stall_hover;
-  settings.restarts = problem.solver.restarts;
-  settings.verbose = options.verbose;
-  settings.extra_options = options.ipopt_options;
+  const IpoptSettings settings = solver_settings(problem, nlp.num_variables(), options);
   std::vector<double> start = r.x0;
   const std::optional<PlanOptions::Image>& image = options.image;
   const auto map = image ? image->map : std::function<Trajectory(const Trajectory&)>();

@@ -90,6 +90,9 @@ struct PlanResult {
 PlanResult plan(const Problem& problem, const ModelWithKernels& mk,
                 const PlanOptions& options = {});
 
+/// The Ipopt settings plan() solves PROBLEM with, for a program of VARIABLES variables.
+IpoptSettings solver_settings(const Problem& problem, int variables, const PlanOptions& options);
+
 /// The safe discretisation of D as the trajectory document's method block spells it:
 /// intervals, form, order (Taylor form only), then tol (adaptive bisection) or splits. The
 /// method block of a safe plan and the multistart settings of every batch use it.

@@ -138,9 +138,10 @@ ConstraintOptions problem_constraint_options(const Problem& problem, const Model
   if (!problem.swing_sole.empty()) {
     o.swing_lift = problem.swing_lift;
     o.swing_lift_at = problem.swing_lift_at();
-    o.swing_flat_start = swing_sole_flat(problem, problem.start);
-    o.swing_flat_end = swing_sole_flat(problem, problem.end);
-    if (problem.cyclic != CyclicMode::None && o.swing_flat_start) o.swing_ground_band = kFlatBand;
+    o.swing_flat_start = problem.exchange_ends || swing_sole_flat(problem, problem.start);
+    o.swing_flat_end = problem.exchange_ends || swing_sole_flat(problem, problem.end);
+    if ((problem.cyclic != CyclicMode::None && o.swing_flat_start) || problem.exchange_ends)
+      o.swing_ground_band = kFlatBand;
   }
   if (has_contact_rows(o)) o.min_normal_force = normal_force_minimum(problem.normal_min, model);
   return o;
@@ -293,6 +294,7 @@ Json problem_json(const Problem& p, const Model& model) {
   j["degree"] = p.degree;
   j["control_points"] = p.control_points;
   if (!p.mirror.empty()) j["mirror"] = p.mirror;
+  if (p.exchange_ends) j["exchange_ends"] = true;
   return j;
 }
 

@@ -12,6 +12,7 @@
 #include "frontend/errors.hpp"
 #include "runtime/planner/continuity.hpp"
 #include "runtime/planner/setup.hpp"
+#include "runtime/planner/step_pair.hpp"
 #include "runtime/trajectory/atomic_write.hpp"
 
 namespace safemotion::planner {
@@ -122,6 +123,8 @@ std::string row_joint(const Constraint& c) {
   return c.name.substr(open + 1, close - open - 1);
 }
 
+WalkResult finish_walk(const Problem& walk, const StepKernels& kernels, WalkResult w);
+
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -131,7 +134,23 @@ double seconds_since(Clock::time_point t) {
 
 Problem walk_step_problem(const Problem& walk, int k) {
   Problem p = walk;
-  if (k % 2 == 0) return p;
+  const double turn = walk.walk ? walk.walk->turn : 0.0;
+  if (turn != 0.0) {
+    // Step A turns the swing sole from -turn to +turn about the stance sole and lands it as far
+    // ahead as it started behind; step B's ends are A's postures (step_pair.hpp).
+    p.cyclic = CyclicMode::None;
+    p.exchange_ends = true;
+    if (k % 2 == 0) {
+      p.end = p.start;
+      if (p.start.x) p.end.x = -*p.start.x;
+      p.start.yaw = p.start.yaw.value_or(0.0) - turn;
+      p.end.yaw = p.end.yaw.value_or(0.0) + turn;
+      return p;
+    }
+    p.start = p.end = PoseTarget{};
+  } else if (k % 2 == 0) {
+    return p;
+  }
   std::swap(p.model.root, p.model.tip);
   std::swap(p.sole, p.swing_sole);
   p.start = mirrored(p.start);
@@ -173,14 +192,20 @@ void check_walk_structure(const std::vector<TrajectoryDocument>& steps,
   for (size_t k = 0; k < steps.size(); ++k) {
     const std::string step = "step " + std::to_string(k + 1) + ": ";
     const Json& p = problem(k);
-    const bool flat = p.contains("swing") && p["swing"].is_object() &&
-                      p["swing"].contains("flat") && p["swing"]["flat"].is_object() &&
-                      p["swing"]["flat"].value("start", false) == true;
-    if (p.value("cyclic", "") != "mirror" || p.value("rest", false) != true || !flat ||
+    const auto flat = [&](const char* end) {
+      return p.contains("swing") && p["swing"].is_object() && p["swing"].contains("flat") &&
+             p["swing"]["flat"].is_object() && p["swing"]["flat"].value(end, false) == true;
+    };
+    // A straight walk's step is mirrored; a turning walk's has exchanges of feet at both ends.
+    const bool mirrored = p.value("cyclic", "") == "mirror" && flat("start");
+    const bool exchanges = p.value("cyclic", "") == "none" &&
+                           p.value("exchange_ends", false) == true && flat("start") && flat("end");
+    if (!(mirrored || exchanges) || p.value("rest", false) != true ||
         sole(k, "contact").is_null() || sole(k, "swing").is_null())
       problems.push_back(step +
-                         "not a walk's step: its problem block must state cyclic mirror, rest, "
-                         "a contact sole and a swing sole flat on the ground at the start");
+                         "not a walk's step: its problem block must state rest, a contact sole, "
+                         "and cyclic mirror with a swing sole flat on the ground at the start, "
+                         "or exchanges of feet at both ends (cyclic none, flat at both)");
     if (k == 0) continue;
     const ModelReference &a = steps[k - 1].model, &b = steps[k].model;
     if (b.root != a.tip || b.tip != a.root)
@@ -307,6 +332,22 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   // solve fails), up to kWalkPasses solves; both steps are certified with the real limits.
   w.results.resize(w.problems.size());
   const ModelWithKernels& first = kernels(w.problems[0]);
+  if (walk.walk && walk.walk->turn != 0.0 && w.problems.size() == 2) {
+    const auto started = Clock::now();
+    StepPairResult pair =
+        plan_step_pair(w.problems[0], first, w.problems[1], kernels(w.problems[1]), options);
+    w.passes = 1;
+    w.solve_seconds = seconds_since(started);
+    if (!pair.a.document || !pair.b.document) {
+      w.results = {pair.a};
+      w.results[0].solve = pair.solve;
+      w.exit_code = 1;
+      w.message = pair.message;
+      return w;
+    }
+    w.results = {std::move(pair.a), std::move(pair.b)};
+    return finish_walk(walk, kernels, std::move(w));
+  }
   const MirrorPairing pairing = problem_mirror_pairing(w.problems[0], first.model);
   PlanOptions attempt = options;
   if (w.problems.size() == 2) {
@@ -382,7 +423,14 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
     spread = false;
     w.image_failures.push_back("solve " + std::to_string(pass + 1) + "'s image broke " + broke);
   }
+  return finish_walk(walk, kernels, std::move(w));
+}
 
+namespace {
+
+/// The walk document of W's two solved steps, repeated to walk.steps, with its checks.
+WalkResult finish_walk(const Problem& walk, const StepKernels& kernels, WalkResult w) {
+  const int steps = walk.walk.value_or(WalkSettings{}).steps;
   std::vector<TrajectoryDocument> docs;
   Json placements = Json::array(), step_docs = Json::array();
   Transform<double> stance;  // the world pose of the stance sole
@@ -418,12 +466,16 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
                  {{"passes", w.passes},
                   {"solve_seconds", w.solve_seconds},
                   {"certify_seconds", w.certify_seconds}}},
-                {"problem", {{"source", walk.source}, {"walk", {{"steps", steps}}}}},
+                {"problem",
+                 {{"source", walk.source},
+                  {"walk", {{"steps", steps}, {"turn", walk.walk.value_or(WalkSettings{}).turn}}}}},
                 {"continuity", continuity},
                 {"placements", placements},
                 {"steps", step_docs}};
   return w;
 }
+
+}  // namespace
 
 void write_walk(const std::string& path, const WalkResult& walk) {
   Json doc = walk.document;

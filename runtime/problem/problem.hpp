@@ -73,6 +73,8 @@ struct SolverSettings {
 /// walk: several steps, alternating the stance sole (runtime/planner/walk.hpp).
 struct WalkSettings {
   int steps = 1;  // walk.steps: the first on model.root, then on model.tip, and so on
+  /// walk.turn: the yaw (rad, + to the left) the walk turns by at every step; 0 walks straight.
+  double turn = 0.0;
 };
 
 struct Problem {
@@ -112,6 +114,10 @@ struct Problem {
   /// itself for a mirrored or periodic step's end pose to follow from its start pose.
   std::pair<double, double> mirror_tolerance{1e-3, 1e-3};
   std::optional<WalkSettings> walk;
+  /// A turning walk's step (runtime/planner/walk.hpp): both ends are exchanges of feet, so the
+  /// swing sole is flat on the ground at both (rows swing_flat_start and swing_flat_end, whatever
+  /// the targets) and its clearance rows allow the ground band (ConstraintOptions).
+  bool exchange_ends = false;
 };
 
 /// The kernels a solve of PROBLEM calls beyond the values, Jacobian and interval ones: the Taylor

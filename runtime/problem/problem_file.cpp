@@ -666,9 +666,12 @@ void parse_mirror(const Reader& r, const Value& v, Problem& p) {
 // walk: {steps: N}. The steps alternate a mirrored rest-to-rest step and its mirror image
 // (runtime/planner/walk.hpp), so the file must say so: cyclic mirror, boundary.rest, both soles.
 void parse_walk(const Reader& r, const Value& v, Problem& p) {
-  const Block b(r, v, {"steps"});
+  const Block b(r, v, {"steps", "turn"});
   WalkSettings w;
   if (const Value* n = b.find("steps")) w.steps = r.integer(*n, 1, 64);
+  if (const Value* t = b.find("turn"))
+    w.turn = r.number_where(*t, "a yaw per step from -0.5 to 0.5 rad",
+                            [](double x) { return x >= -0.5 && x <= 0.5; });
   if (p.rest_order == 0)
     r.fail(v, "boundary.rest: true for a walk", "a walk without it",
            "every step of a walk starts and ends at rest, where the stance changes feet");

@@ -45,14 +45,18 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 get_directory_property(hoap3_from_r_sole DIRECTORY ${PROJECT_SOURCE_DIR}/tests/tools
                        DEFINITION hoap3_rerooted_r)
 
-# plan_oracle_test(NAME PROBLEM DEFINE): `safeplan plan PROBLEM` writes NAME.json (the fixture
-# NAME.plan), and test_NAME.cpp checks it with KDL (on the HOAP-3 re-rooted at either sole), MPFR
-# and urdfdom alone, the file's path in its macro DEFINE.
+# plan_oracle_test(NAME PROBLEM DEFINE [SOURCE]): `safeplan plan PROBLEM` writes NAME.json (the
+# fixture NAME.plan), and test_NAME.cpp (or SOURCE) checks it with KDL (on the HOAP-3 re-rooted
+# at either sole), MPFR and urdfdom alone, the file's path in its macro DEFINE.
 function(plan_oracle_test name problem define)
+  set(source test_${name}.cpp)
+  if(ARGC GREATER 3)
+    set(source ${ARGV3})
+  endif()
   add_test(NAME ${name}.plan
            COMMAND safeplan plan ${problem} -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.json)
   set_tests_properties(${name}.plan PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 600)
-  add_executable(test_${name} test_${name}.cpp)
+  add_executable(test_${name} ${source})
   add_dependencies(test_${name} rerooted_models)
   target_link_libraries(test_${name} PRIVATE safemotion_kdl_oracle safemotion_interval
                                              nlohmann_json::nlohmann_json GTest::gtest_main
@@ -77,4 +81,7 @@ plan_oracle_test(periodic_mirror ${PROJECT_SOURCE_DIR}/tests/data/step3d_periodi
 # cases run in both builds).
 if(NOT SAFEMOTION_SANITIZE)
   plan_oracle_test(walk_oracle ${PROJECT_SOURCE_DIR}/models/hoap3/walk.yaml SAFEMOTION_WALK)
+  # The turning walk: the same checks, and each stance sole turned by walk.turn.
+  plan_oracle_test(walk_turn_oracle ${PROJECT_SOURCE_DIR}/models/hoap3/walk_turn.yaml
+                   SAFEMOTION_WALK test_walk_oracle.cpp)
 endif()

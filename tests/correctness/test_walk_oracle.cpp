@@ -1,4 +1,5 @@
-// The shipped walk (models/hoap3/walk.yaml, planned by `safeplan plan` into SAFEMOTION_WALK)
+// The shipped walks (models/hoap3/walk.yaml and walk_turn.yaml, each planned by `safeplan plan`
+// into SAFEMOTION_WALK)
 // checked by an implementation that shares nothing with the planner: the walk document read with
 // nlohmann::json, every step's splines evaluated by the MPFR de Boor oracle, the kinematics and
 // the ground wrench by KDL on the URDF re-rooted at that step's stance sole, the limits read from
@@ -8,7 +9,7 @@
 // mid-step, f_z >= 50 % of the weight, |f_x|, |f_y| <= (mu / sqrt 2) f_z, the ZMP inside the
 // stance sole, every URDF position, velocity and torque limit; across steps the joint positions
 // and velocities continuous (by URDF joint name) and each stance sole placed where the previous
-// step's swing sole ended.
+// step's swing sole ended, turned by the walk's turn per step.
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -130,11 +131,17 @@ TEST_F(WalkOracle, EveryStepKeepsContactClearanceAndEveryLimit) {
         const double z = (tip * KDL::Vector(c[0], c[1], 0.0)).z();
         EXPECT_GE(z, -kBand) << "a swing-sole corner in the ground";
         lowest = std::min(lowest, z);
-        if (s == kLiftAt) EXPECT_GE(z, kLift) << "not lifted at mid-step";
+        if (s == kLiftAt) {
+          EXPECT_GE(z, kLift) << "not lifted at mid-step";
+        }
         // Certified at lift-off (the flat start rows); at touch-down the mirror image of lift-off,
         // which the soles' tilt times their distance lifts by up to about one band more.
-        if (s == 0.0) EXPECT_LE(z, kBand) << "not on the ground at lift-off";
-        if (s == 1.0) EXPECT_LE(z, 3.0 * kBand) << "not on the ground at touch-down";
+        if (s == 0.0) {
+          EXPECT_LE(z, kBand) << "not on the ground at lift-off";
+        }
+        if (s == 1.0) {
+          EXPECT_LE(z, 3.0 * kBand) << "not on the ground at touch-down";
+        }
       }
       KDL::JntArray bq(m), bqd(m), bqdd(m), tau(m);
       for (unsigned j = 0; j < n; ++j) {
@@ -197,10 +204,22 @@ TEST_F(WalkOracle, PosturesVelocitiesAndFootholdsJoinUp) {
     KDL::Vector axis;
     EXPECT_NEAR((expect.M.Inverse() * got.M).GetRotAngle(axis), 0.0, 1e-9);
   }
-  // Four 5 cm steps: the last stance sole 10 cm ahead of the first per two steps, feet apart.
-  const std::vector<double> last = placements.back()["xyz"];
-  EXPECT_NEAR(last[0], 0.15, 1e-4);
-  EXPECT_NEAR(std::fabs(last[1]), 0.078, 1e-4);
+  // Four 5 cm steps: the last stance sole 10 cm ahead of the first per two steps, feet apart;
+  // on a turning walk (walk.turn) every stance sole turned by the turn from the one before.
+  const double turn = (*doc_)["problem"]["walk"].value("turn", 0.0);
+  if (turn == 0.0) {
+    const std::vector<double> last = placements.back()["xyz"];
+    EXPECT_NEAR(last[0], 0.15, 1e-4);
+    EXPECT_NEAR(std::fabs(last[1]), 0.078, 1e-4);
+  }
+  for (size_t k = 0; k + 1 < placements.size(); ++k) {
+    const std::vector<double> a = placements[k]["rpy"], b = placements[k + 1]["rpy"];
+    const KDL::Rotation relative =
+        KDL::Rotation::RPY(a[0], a[1], a[2]).Inverse() * KDL::Rotation::RPY(b[0], b[1], b[2]);
+    double roll = 0.0, pitch = 0.0, yaw = 0.0;
+    relative.GetRPY(roll, pitch, yaw);
+    EXPECT_NEAR(yaw, turn, 1e-6) << "the stance sole of step " << k + 2 << " turned by " << yaw;
+  }
 }
 
 }  // namespace
