@@ -52,9 +52,10 @@ int plan_walk_command(const Problem& p, const std::string& output,
                    : "step 2 (and every even step), stance ")
         << w.problems[k].model.root << ":\n"
         << planner::plan_summary(w.problems[k], w.results[k]);
-  if (p.walk->turn != 0.0)
+  if (p.walk->turn != 0.0 && p.walk->steps > 1)
     out << "safeplan: walk: steps 1 and 2 solved together in " << w.solve_seconds
-        << " s (a turn of " << p.walk->turn << " rad per step), each certified on its sole\n";
+        << " s (a turn of " << p.walk->turn << " rad per step)"
+        << (w.results.size() == 2 ? ", then each certified on its own sole" : "") << "\n";
   else
     out << "safeplan: walk: step 1 solved in " << w.solve_seconds << " s ("
         << (w.passes > 1 ? std::to_string(w.passes) +

@@ -116,10 +116,10 @@ struct VerifyFlags {
 
 /// Verifies DOC (read from SOURCE; its URDF path relative to DIR) against TRUSTED when not null:
 /// the report, with what is wrong printed to stderr (each line after LABEL, which names a walk's
-/// step). CERTIFIED tells the verdict.
+/// step: WALK_STEP, planner::document_constraints). CERTIFIED tells the verdict.
 nlohmann::ordered_json verify_document(TrajectoryDocument doc, const std::string& dir,
                                        const std::string& source, const std::string& label,
-                                       const VerifyFlags& f, const Problem* trusted,
+                                       const VerifyFlags& f, const Problem* trusted, bool walk_step,
                                        bool& certified) {
   certified = false;
   const std::string at = "verify: " + label;
@@ -145,7 +145,7 @@ nlohmann::ordered_json verify_document(TrajectoryDocument doc, const std::string
   const ModelWithKernels mk =
       with_kernels(std::move(model), source, shipped_kernels(), planner::verify_kernel_needs(doc));
   const planner::Verification v =
-      planner::verify_trajectory(doc, mk, source, f.samples, {}, trusted);
+      planner::verify_trajectory(doc, mk, source, f.samples, {}, trusted, walk_step);
   for (const std::string& p : v.problems) std::cerr << at << p << "\n";
   for (const auto& line : v.report["coverage"]["not_checked"])
     std::cerr << at << line.get<std::string>() << "\n";
@@ -183,7 +183,7 @@ int verify_walk(const nlohmann::ordered_json& walk, const VerifyFlags& f) {
     bool ok = false;
     reports.push_back(verify_document(docs[k], dir.empty() ? "." : dir, source,
                                       "step " + std::to_string(k + 1) + ": ", f,
-                                      step ? &*step : nullptr, ok));
+                                      step ? &*step : nullptr, true, ok));
     certified = certified && ok;
   }
   planner::check_walk_structure(docs, problems);
@@ -226,7 +226,7 @@ Command add_verify_command(CLI::App& app) {
             bool certified = false;
             const nlohmann::ordered_json report =
                 verify_document(parse_trajectory(json, f->file), dir.empty() ? "." : dir, f->file,
-                                "", *f, trusted ? &*trusted : nullptr, certified);
+                                "", *f, trusted ? &*trusted : nullptr, false, certified);
             std::cout << report.dump(2) << "\n";
             return certified ? 0 : 1;
           }};

@@ -250,11 +250,11 @@ KernelNeeds verify_kernel_needs(const TrajectoryDocument& doc) {
 
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples, const FineSettings& fine,
-                               const Problem* trusted) {
+                               const Problem* trusted, bool walk_step) {
   require_sound_fp_environment("verify");
   Verification v;
   const DocumentConstraints dc = trusted ? problem_document_constraints(*trusted, doc, mk, source)
-                                         : document_constraints(doc, mk, source);
+                                         : document_constraints(doc, mk, source, walk_step);
   v.constraints = dc.checked;
   const Trajectory& t = doc.trajectory;
   v.dense = dense_check(*mk.kernels, t, v.constraints, samples);

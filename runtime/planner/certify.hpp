@@ -120,7 +120,8 @@ KernelNeeds verify_kernel_needs(const TrajectoryDocument& doc);
 /// Throws FpEnvironmentError (a UserError) when the floating-point environment is unsound.
 Verification verify_trajectory(const TrajectoryDocument& doc, const ModelWithKernels& mk,
                                const std::string& source, int samples,
-                               const FineSettings& fine = {}, const Problem* trusted = nullptr);
+                               const FineSettings& fine = {}, const Problem* trusted = nullptr,
+                               bool walk_step = false);
 
 nlohmann::ordered_json certificate_json(const Certificate& c,
                                         const std::vector<Constraint>& constraints);

@@ -201,6 +201,8 @@ JoinedPart image_part(PlannerNlp& step, PlannerNlp& image,
     return p;
   };
   const std::vector<double> base = image_of();
+  for (size_t k = 1; k < m; ++k)
+    if (base[k] != 0.0) throw InternalError("plan: the image map moves the zero trajectory");
   JoinedPart part{&image, std::vector<int>(m, -1), std::vector<double>(m, 0.0), 0.0, false};
   part.index[CyclicMap::kDurationIndex] = CyclicMap::kDurationIndex;
   part.sign[CyclicMap::kDurationIndex] = 1.0;

@@ -319,7 +319,7 @@ std::map<std::string, LimitOverride> limits_from_json(const Json& problem,
 }
 
 DocumentConstraints document_constraints(const TrajectoryDocument& doc, const ModelWithKernels& mk,
-                                         const std::string& source) {
+                                         const std::string& source, bool walk_step) {
   const Json empty = Json::object();
   const Json& problem = doc.extra.contains("problem") ? doc.extra["problem"] : empty;
   const KernelSet& kernels = *mk.kernels;
@@ -364,6 +364,17 @@ DocumentConstraints document_constraints(const TrajectoryDocument& doc, const Mo
   }
   out.options = stated_options;
   out.problem = problem;
+  // The ground band of a turning walk's step is backed by its walk: both its ends are the
+  // neighbouring steps' postures, flat on the ground (a mirrored step's band by its cyclic
+  // condition, which verify checks on the document itself).
+  const bool cyclic = problem.contains("cyclic") &&
+                      (problem["cyclic"] == "mirror" || problem["cyclic"] == "periodic");
+  if (stated_options.swing_ground_band > 0.0 && !cyclic && !walk_step) {
+    out.loosened.push_back("problem.exchange_ends: lets the swing sole go " + number(kFlatBand) +
+                           " m into the ground, which only a step of a walk document may (verify "
+                           "the walk)");
+    out.options.swing_ground_band = 0.0;
+  }
   if (balance && stated_options.min_normal_force < floor) {
     out.loosened.push_back(
         "problem.contact.normal_min: " + number(stated_options.min_normal_force) +

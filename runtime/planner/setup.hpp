@@ -104,8 +104,12 @@ struct DocumentConstraints {
 
 /// The constraints a trajectory document states and those checked for it (see above); runs
 /// check_constraint_set with the spline's degree. A zmp.y bound on a planar chain is a UserError.
+/// WALK_STEP: DOC is a step of a walk document whose structure and continuity the caller checks
+/// (check_walk_structure, walk_continuity), so a turning walk's exchange_ends may give its
+/// clearance rows the ground band; stated by any other document, exchange_ends is reported as
+/// loosened and its rows are checked without the band.
 DocumentConstraints document_constraints(const TrajectoryDocument& doc, const ModelWithKernels& mk,
-                                         const std::string& source);
+                                         const std::string& source, bool walk_step = false);
 
 /// The constraints PROBLEM (a problem file the user trusts) states for the document's
 /// trajectory (read from SOURCE): stated and checked are the same, nothing is loosened. Throws

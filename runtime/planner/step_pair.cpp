@@ -83,6 +83,9 @@ StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, cons
   StepNlps sa = step_nlps(a, ma), sb = step_nlps(b, mb);
   PairMap safe = pair_map(*sa.safe, sa.model, *sb.safe, sb.model);
   PairMap grid = pair_map(*sa.classical, sa.model, *sb.classical, sb.model);
+  // The classical start's point seeds the safe solve: the same variables in the same places.
+  if (grid.variables != safe.variables || grid.b.index != safe.b.index)
+    throw InternalError("plan_step_pair: the classical and safe programs' variables differ");
   JoinedNlp joined(safe.variables, {safe.a, safe.b});
   JoinedNlp joined_grid(grid.variables, {grid.a, grid.b});
 

@@ -194,14 +194,17 @@ void check_walk_structure(const std::vector<TrajectoryDocument>& steps,
     const Json& p = problem(k);
     const auto flat = [&](const char* end) {
       return p.contains("swing") && p["swing"].is_object() && p["swing"].contains("flat") &&
-             p["swing"]["flat"].is_object() && p["swing"]["flat"].value(end, false) == true;
+             p["swing"]["flat"].is_object() && p["swing"]["flat"].contains(end) &&
+             p["swing"]["flat"][end] == true;
     };
     // A straight walk's step is mirrored; a turning walk's has exchanges of feet at both ends.
-    const bool mirrored = p.value("cyclic", "") == "mirror" && flat("start");
-    const bool exchanges = p.value("cyclic", "") == "none" &&
-                           p.value("exchange_ends", false) == true && flat("start") && flat("end");
-    if (!(mirrored || exchanges) || p.value("rest", false) != true ||
-        sole(k, "contact").is_null() || sole(k, "swing").is_null())
+    // (Compared, not read with value(): a hostile file's wrong type is a problem, not a throw.)
+    const auto is = [&](const char* key, const Json& v) { return p.contains(key) && p[key] == v; };
+    const bool mirrored = is("cyclic", "mirror") && flat("start");
+    const bool exchanges =
+        is("cyclic", "none") && is("exchange_ends", true) && flat("start") && flat("end");
+    if (!(mirrored || exchanges) || !is("rest", true) || sole(k, "contact").is_null() ||
+        sole(k, "swing").is_null())
       problems.push_back(step +
                          "not a walk's step: its problem block must state rest, a contact sole, "
                          "and cyclic mirror with a swing sole flat on the ground at the start, "
@@ -341,11 +344,14 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
     if (!pair.a.document || !pair.b.document) {
       w.results = {pair.a};
       w.results[0].solve = pair.solve;
+      w.results[0].classical_start = pair.classical_start;
       w.exit_code = 1;
       w.message = pair.message;
       return w;
     }
     w.results = {std::move(pair.a), std::move(pair.b)};
+    w.results[0].solve = pair.solve;  // the summary's solver line: the joined solve
+    w.results[0].classical_start = pair.classical_start;
     return finish_walk(walk, kernels, std::move(w));
   }
   const MirrorPairing pairing = problem_mirror_pairing(w.problems[0], first.model);

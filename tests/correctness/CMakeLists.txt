@@ -53,6 +53,13 @@ function(plan_oracle_test name problem define)
   if(ARGC GREATER 3)
     set(source ${ARGV3})
   endif()
+  # A walk's turn per step as its problem file states it (walk.turn, 0 without), for the oracle
+  # to expect independently of what the planner wrote.
+  file(STRINGS ${problem} turn_line REGEX "^  turn: ")
+  set(turn 0.0)
+  if(turn_line)
+    string(REGEX REPLACE "^  turn: *([-+0-9.eE]+).*" "\\1" turn "${turn_line}")
+  endif()
   add_test(NAME ${name}.plan
            COMMAND safeplan plan ${problem} -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.json)
   set_tests_properties(${name}.plan PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 600)
@@ -64,7 +71,7 @@ function(plan_oracle_test name problem define)
   target_compile_definitions(test_${name} PRIVATE
     SAFEMOTION_HOAP3_FROM_L_SOLE="${hoap3_from_l_sole}"
     SAFEMOTION_HOAP3_FROM_R_SOLE="${hoap3_from_r_sole}"
-    ${define}="${CMAKE_CURRENT_BINARY_DIR}/${name}.json")
+    ${define}="${CMAKE_CURRENT_BINARY_DIR}/${name}.json" SAFEMOTION_EXPECTED_TURN=${turn})
   gtest_discover_tests(test_${name} TEST_PREFIX "${name}." DISCOVERY_MODE PRE_TEST
                        PROPERTIES FIXTURES_REQUIRED ${name})
 endfunction()

@@ -206,7 +206,7 @@ TEST_F(WalkOracle, PosturesVelocitiesAndFootholdsJoinUp) {
   }
   // Four 5 cm steps: the last stance sole 10 cm ahead of the first per two steps, feet apart;
   // on a turning walk (walk.turn) every stance sole turned by the turn from the one before.
-  const double turn = (*doc_)["problem"]["walk"].value("turn", 0.0);
+  const double turn = SAFEMOTION_EXPECTED_TURN;  // walk.turn in the problem file (CMakeLists)
   if (turn == 0.0) {
     const std::vector<double> last = placements.back()["xyz"];
     EXPECT_NEAR(last[0], 0.15, 1e-4);

@@ -2,11 +2,13 @@
 // the swing sole from -turn to +turn and lands it as far ahead as it started behind; step 2 is on
 // the other sole with no targets of its own; both are exchanges of feet at both ends (flat rows
 // at both, the ground band); the walk's structure check takes such steps and refuses a step
-// without cyclic conditions that does not state its exchanges. (The planned turning walk is
+// without cyclic conditions that does not state its exchanges; a lone file stating exchanges
+// gets no ground band. (The planned turning walk is
 // checked by the KDL oracle, tests/correctness walk_turn_oracle.)
 #include <gtest/gtest.h>
 
 #include "runtime/bound/constraints.hpp"
+#include "runtime/bound/trajectory_report.hpp"
 #include "runtime/planner/setup.hpp"
 #include "runtime/planner/walk.hpp"
 #include "step_problem.hpp"
@@ -69,8 +71,39 @@ TEST(WalkTurn, BothEndsOfEitherStepAreFlatExchanges) {
     EXPECT_TRUE(o.swing_flat_end) << "step " << k + 1;
     EXPECT_EQ(o.swing_ground_band, kFlatBand) << "step " << k + 1;
   }
-  // The file states it, so that the verifier rebuilds the same rows.
-  EXPECT_EQ(problem_json(walk_step_problem(walk, 1), mk.model)["exchange_ends"], true);
+  // The file states it, and the verifier's reading of the file rebuilds the same options.
+  for (int k = 0; k < 2; ++k) {
+    const Problem step = walk_step_problem(walk, k);
+    const Json doc = {{"problem", problem_json(step, mk.model)}};
+    EXPECT_EQ(doc["problem"]["exchange_ends"], true);
+    const ConstraintOptions read = constraint_options(doc, "test");
+    const ConstraintOptions planned = problem_constraint_options(step, mk.model);
+    EXPECT_EQ(read.swing_flat_start, planned.swing_flat_start) << "step " << k + 1;
+    EXPECT_EQ(read.swing_flat_end, planned.swing_flat_end) << "step " << k + 1;
+    EXPECT_EQ(read.swing_ground_band, planned.swing_ground_band) << "step " << k + 1;
+  }
+}
+
+// The band of exchange_ends is backed by a walk (its structure and continuity); a lone file that
+// states it is reported as loosened and checked without the band.
+TEST(WalkTurn, ALoneFileStatingExchangesGetsNoBand) {
+  const Problem step = walk_step_problem(turning_walk(0.1), 0);
+  const ModelWithKernels mk = testing::step_model(step);
+  std::vector<std::vector<double>> points(static_cast<size_t>(mk.model.nq()),
+                                          std::vector<double>(4, 0.0));
+  TrajectoryDocument doc{step.model, Trajectory(BSpline(3, 4), 1.0, points), Json::object()};
+  doc.extra["problem"] = problem_json(step, mk.model);
+  const auto mentions_band = [](const DocumentConstraints& d) {
+    for (const std::string& l : d.loosened)
+      if (l.find("exchange_ends") != std::string::npos) return true;
+    return false;
+  };
+  const DocumentConstraints lone = document_constraints(doc, mk, "lone.json");
+  EXPECT_TRUE(mentions_band(lone));
+  EXPECT_EQ(lone.options.swing_ground_band, 0.0);
+  const DocumentConstraints in_walk = document_constraints(doc, mk, "walk.json", true);
+  EXPECT_FALSE(mentions_band(in_walk));
+  EXPECT_EQ(in_walk.options.swing_ground_band, kFlatBand);
 }
 
 TrajectoryDocument step_document(const std::string& root, const std::string& tip, Json problem) {
