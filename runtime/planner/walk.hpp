@@ -20,11 +20,11 @@
 // dynamic rows too (PlanOptions::image: torques, ZMP, contact, on the other sole's chain). If the
 // image still fails, step 1 is solved again, from where the last solve ended, with headroom for
 // the rows the image broke (image_headroom below), and both are certified with the real limits.
-// Tried and rejected: a sequence of solves,
-// each from where the previous one ended, failed at the first exchange of feet (the greedy first
-// step ends with the body over its stance foot, from which the other foot cannot take the load at
-// rest); solving the other sole from the image reached the other sole's limits and failed on the
-// first. The price of rest-to-rest steps: the joint velocities are zero at each support exchange,
+// Tried and rejected: a sequence of solves, each from where the previous one ended, failed at
+// the first exchange of feet (the greedy first step ends with the body over its stance foot, from
+// which the other foot cannot take the load at rest); solving the other sole from the image
+// reached the other sole's limits and failed on the first. A turning walk (walk.turn) is not
+// mirrored: its first two steps are solved as one program (step_pair.hpp). The price of rest-to-rest steps: the joint velocities are zero at each support exchange,
 // but the accelerations are not (q'' = 0 too would need the centre of mass over both soles at
 // once). The load changes feet at once: the accelerations, torques and ZMP jump there, as in any
 // model without a double-support phase, and each step's certificate covers its own closed interval.
