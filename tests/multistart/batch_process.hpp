@@ -104,13 +104,27 @@ inline Outcome safeplan(const std::string& dir, const std::vector<std::string>& 
   return run_program(dir, SAFEPLAN_BINARY, args);
 }
 
+// A file of /proc (PATH), empty when its process is gone. Read with read(2): a process that
+// exits between readdir and the read fails it with ESRCH, which libstdc++'s filebuf throws as
+// std::ios_base::failure (seen once in a full run).
+inline std::string proc_text(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return {};
+  std::string text;
+  char buf[4096];
+  ssize_t got = 0;
+  while ((got = ::read(fd, buf, sizeof buf)) > 0) text.append(buf, static_cast<size_t>(got));
+  ::close(fd);
+  return got < 0 ? std::string() : text;
+}
+
 // Processes whose command line names DIR (a batch's workers are copies of safeplan).
 inline int processes_naming(const std::string& dir) {
   int n = 0;
   DIR* proc = ::opendir("/proc");
   while (dirent* e = proc ? ::readdir(proc) : nullptr) {
     if (e->d_name[0] < '0' || e->d_name[0] > '9') continue;
-    std::string cmdline = file_text(std::string("/proc/") + e->d_name + "/cmdline");
+    std::string cmdline = proc_text(std::string("/proc/") + e->d_name + "/cmdline");
     for (char& c : cmdline) c = c ? c : ' ';
     if (cmdline.find(dir) != std::string::npos) ++n;
   }

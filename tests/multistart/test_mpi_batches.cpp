@@ -85,13 +85,13 @@ pid_t rank_of_job(pid_t mpirun_pid, int rank) {
   for (const auto& entry : fs::directory_iterator("/proc")) {
     const std::string name = entry.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    const std::string stat = file_text(entry.path() / "stat");
+    const std::string stat = proc_text(entry.path() / "stat");
     const std::size_t close = stat.rfind(')');
     if (close == std::string::npos) continue;
     int parent = 0;
     if (std::sscanf(stat.c_str() + close + 2, "%*c %d", &parent) != 1 || parent != mpirun_pid)
       continue;
-    std::string environ = file_text(entry.path() / "environ");
+    std::string environ = proc_text(entry.path() / "environ");
     for (char& c : environ) c = c ? c : '\n';
     if (("\n" + environ).find("\n" + wanted + "\n") != std::string::npos) return std::stoi(name);
   }
