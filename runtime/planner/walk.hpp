@@ -24,10 +24,11 @@
 // the first exchange of feet (the greedy first step ends with the body over its stance foot, from
 // which the other foot cannot take the load at rest); solving the other sole from the image
 // reached the other sole's limits and failed on the first. A turning walk (walk.turn) is not
-// mirrored: its first two steps are solved as one program (step_pair.hpp). The price of rest-to-rest steps: the joint velocities are zero at each support exchange,
-// but the accelerations are not (q'' = 0 too would need the centre of mass over both soles at
-// once). The load changes feet at once: the accelerations, torques and ZMP jump there, as in any
-// model without a double-support phase, and each step's certificate covers its own closed interval.
+// mirrored: its first two steps are solved as one program (step_pair.hpp). The price of
+// rest-to-rest steps: the joint velocities are zero at each support exchange, but the accelerations
+// are not (q'' = 0 too would need the centre of mass over both soles at once). The load changes
+// feet at once: the accelerations, torques and ZMP jump there, as in any model without a
+// double-support phase, and each step's certificate covers its own closed interval.
 //
 // At the exchange the soles meet the ground to within a few kFlatBand
 // (ConstraintOptions::swing_ground_band, docs/WALK.md): the mirror lands the new swing sole up to
