@@ -224,22 +224,17 @@ JoinedPart image_part(PlannerNlp& step, PlannerNlp& image,
   return part;
 }
 
-/// The image's rows for the solver, as plan() builds the step's (the real limits tightened by
-/// the margin): those that depend on the dynamics (torques, the ZMP, the contact force), where a
-/// robot that is not its own mirror image differs between the two soles. The image's kinematic
-/// rows are the step's own rows again when the legs mirror each other: duplicated active rows
-/// would leave the solver's multipliers undetermined (tried: the classical start then wandered
-/// for 600 iterations).
-PlannerNlp image_nlp(const PlanOptions::Image& image, const Problem& step) {
-  const Problem& p = *image.problem;
-  const KernelSet& kernels = *image.mk->kernels;
-  check_problem_against_model(p, kernels);
-  const Model model = apply_limit_overrides(image.mk->model, p.limits, p.source);
-  std::vector<Constraint> rows;
-  for (Constraint& c : build_constraints(model, kernels, problem_constraint_options(p, model)))
-    if (c.kind == "torque" || c.kind == "zmp" || c.kind == "contact") rows.push_back(std::move(c));
-  return PlannerNlp(kernels, make_nlp_spec(p, model, tightened(rows, step.solver.margin),
-                                           boundary_equalities(p, model, kernels)));
+/// The image's rows for the solver (planning_nlp) that depend on the dynamics: torques, the ZMP,
+/// the contact force, where a robot that is not its own mirror image differs between the two
+/// soles. The image's kinematic rows are the step's own rows again when the legs mirror each
+/// other: duplicated active rows would leave the solver's multipliers undetermined (tried: the
+/// classical start then wandered for 600 iterations).
+std::unique_ptr<PlannerNlp> image_nlp(const PlanOptions::Image& image, const Problem& step) {
+  Problem p = *image.problem;
+  p.solver.margin = step.solver.margin;
+  return planning_nlp(p, *image.mk, p.discretisation.method, [](const Constraint& c) {
+    return c.kind == "torque" || c.kind == "zmp" || c.kind == "contact";
+  });
 }
 
 /// Solves NLP from START, with the image's rows (PlanOptions::image) held beside its own when
@@ -312,9 +307,8 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
     r.classical_start = solve_with_ipopt(grid, r.x0, settings);
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }
-  std::optional<PlannerNlp> image_rows;
-  if (image) image_rows.emplace(image_nlp(*image, problem));
-  r.solve = solve_step(nlp, image_rows ? &*image_rows : nullptr, map, start, settings);
+  const std::unique_ptr<PlannerNlp> image_rows = image ? image_nlp(*image, problem) : nullptr;
+  r.solve = solve_step(nlp, image_rows.get(), map, start, settings);
   r.image_inequalities = image_rows ? image_rows->num_inequalities() : 0;
   r.counters = nlp.counters();
   r.status = r.solve.status;

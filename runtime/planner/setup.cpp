@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -246,6 +247,23 @@ NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Co
   spec.cost = problem.cost;
   spec.discretisation = problem.discretisation;
   return spec;
+}
+
+std::unique_ptr<PlannerNlp> planning_nlp(const Problem& problem, const ModelWithKernels& mk,
+                                         MethodKind method,
+                                         const std::function<bool(const Constraint&)>& keep) {
+  Problem p = problem;
+  p.discretisation.method = method;
+  const KernelSet& kernels = *mk.kernels;
+  check_problem_against_model(p, kernels);
+  const Model model = apply_limit_overrides(mk.model, p.limits, p.source);
+  const ConstraintOptions options = problem_constraint_options(p, model);
+  std::vector<Constraint> rows = build_constraints(model, kernels, options);
+  check_constraint_set(rows, model, kernels, options, p.degree, p.source, "trajectory.degree");
+  if (keep) rows.erase(std::remove_if(rows.begin(), rows.end(), std::not_fn(keep)), rows.end());
+  return std::make_unique<PlannerNlp>(kernels,
+                                      make_nlp_spec(p, model, tightened(rows, p.solver.margin),
+                                                    boundary_equalities(p, model, kernels)));
 }
 
 Json problem_json(const Problem& p, const Model& model) {

@@ -3,7 +3,9 @@
 // written by the planner and read back by `safeplan verify`.
 #pragma once
 
+#include <functional>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -73,6 +75,14 @@ std::vector<std::pair<double, double>> control_point_bounds(const Model& model);
 /// PLANNING and the equalities BOUNDARY.
 NlpSpec make_nlp_spec(const Problem& problem, const Model& model, std::vector<Constraint> planning,
                       const BoundaryChoice& boundary);
+
+/// The solver's program for PROBLEM on MK with METHOD's discretisation, as plan() builds it: the
+/// rows with the real limits (checked as a plan's are), tightened by the margin, those KEEP
+/// accepts (every row when KEEP is empty), and the boundary equalities. Throws UserError as
+/// plan(). (For the steps a walk solves together: plan.cpp's image, step_pair.cpp.)
+std::unique_ptr<PlannerNlp> planning_nlp(const Problem& problem, const ModelWithKernels& mk,
+                                         MethodKind method,
+                                         const std::function<bool(const Constraint&)>& keep = {});
 
 /// The trajectory file's "problem" block: zmp {x, y, form}, contact {normal_min (newtons)},
 /// clearance, limits {NAME | all:

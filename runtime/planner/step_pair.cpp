@@ -12,29 +12,15 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-/// One step's programs: its rows with the real limits tightened by the margin, for either method.
+/// One step's programs for either method (planning_nlp) and its model with the real limits.
 struct StepNlps {
   std::unique_ptr<PlannerNlp> safe, classical;
   Model model;
 };
 
 StepNlps step_nlps(const Problem& p, const ModelWithKernels& mk) {
-  const KernelSet& kernels = *mk.kernels;
-  check_problem_against_model(p, kernels);
-  StepNlps s;
-  s.model = apply_limit_overrides(mk.model, p.limits, p.source);
-  const std::vector<Constraint> rows =
-      build_constraints(s.model, kernels, problem_constraint_options(p, s.model));
-  check_constraint_set(rows, s.model, kernels, problem_constraint_options(p, s.model), p.degree,
-                       p.source, "trajectory.degree");
-  const BoundaryChoice boundary = boundary_equalities(p, s.model, kernels);
-  const std::vector<Constraint> planning = tightened(rows, p.solver.margin);
-  s.safe = std::make_unique<PlannerNlp>(kernels, make_nlp_spec(p, s.model, planning, boundary));
-  Problem classical = p;
-  classical.discretisation.method = MethodKind::Classical;
-  s.classical =
-      std::make_unique<PlannerNlp>(kernels, make_nlp_spec(classical, s.model, planning, boundary));
-  return s;
+  return {planning_nlp(p, mk, MethodKind::Safe), planning_nlp(p, mk, MethodKind::Classical),
+          apply_limit_overrides(mk.model, p.limits, p.source)};
 }
 
 /// The joined variables: A's, then B's duration and its interior control points; B's first
