@@ -73,8 +73,10 @@ discretisation:
 
 # The safe solve starts where the classical one (15 grid points, from the
 # random guess) ends; the stall rule stops at the best feasible point once
-# the duration has stopped improving by 1e-5 (relative): the certificate is
-# computed for the point returned, like any other.
+# the duration has stopped improving by 1e-5 (relative) over 10 iterations
+# within 1e-4 above it or 1e-3 below it (near the optimum the iterates hover
+# just under its cost, outside a few rows): the certificate is computed for
+# the point returned, like any other.
 solver:
   tol: 1.0e-8
   max_iterations: 1000
@@ -82,5 +84,6 @@ solver:
   start: classical
   stall_change: 1.0e-5
   stall_hover: 1.0e-4
+  stall_hover_below: 1.0e-3
 
 seed: 1

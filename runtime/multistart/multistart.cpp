@@ -112,6 +112,7 @@ Json multistart_settings(const Problem& p, const ModelWithKernels& mk,
   if (p.solver.stall_change != defaults.stall_change)
     solver["stall_change"] = p.solver.stall_change;
   if (p.solver.stall_hover != defaults.stall_hover) solver["stall_hover"] = p.solver.stall_hover;
+  if (p.solver.stall_hover_below) solver["stall_hover_below"] = *p.solver.stall_hover_below;
   return {{"problem_file", options.problem_file},
           {"method", d.method == MethodKind::Safe ? "safe" : "classical"},
           {"cost", p.cost == CostKind::Time ? "time" : "energy"},

@@ -2,6 +2,7 @@
 
 #include <coin/IpoptConfig.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <coin/IpIpoptApplication.hpp>
@@ -37,9 +38,10 @@ double to_ipopt(double bound) {
 class PlannerTnlp : public Ipopt::TNLP {
  public:
   PlannerTnlp(SolverNlp& nlp, const std::vector<double>& x0, const IpoptSettings& settings,
-              SolveOutcome& out)
-      : nlp_(nlp), x0_(x0), settings_(settings), out_(out) {
+              const DenseBfgs* initial_hessian, SolveOutcome& out)
+      : nlp_(nlp), x0_(x0), settings_(settings), initial_hessian_(initial_hessian), out_(out) {
     nlp_.constraint_bounds(g_lo_, g_hi_);
+    nlp_.variable_bounds(x_lo_, x_hi_);
   }
 
   /// Whether the solve stopped on the stall rule (IpoptSettings::stall_iterations); the best
@@ -107,16 +109,18 @@ class PlannerTnlp : public Ipopt::TNLP {
   // stall_iterations iterations: on the safe rows, which are not differentiable where the
   // maximum moves between sub-intervals, Ipopt's dual infeasibility never settles and the
   // iterates wander around the optimum.
-  // Iterations count only while the iterates hover at the best point's cost (stall_hover,
-  // relative) with the barrier parameter down to stall_mu: before that the central path holds
-  // them away from the active limits, and an iterate far from the best one is still travelling.
+  // Iterations count only while the iterates hover at the best point's cost (stall_hover above,
+  // stall_hover_below below, relative) with the barrier parameter down to stall_mu: before that the
+  // central path holds them away from the active limits, and an iterate far from the best one is
+  // still travelling.
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number, Number,
                              Number mu, Number, Number, Number, Number, Index,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     if (settings_.stall_iterations <= 0) return true;
-    const bool hovering =
-        !best_x_.empty() && mu <= settings_.stall_mu &&
-        std::abs(obj_value - best_cost_) <= settings_.stall_hover * std::abs(best_cost_);
+    const double scale = std::abs(best_cost_);
+    const bool hovering = !best_x_.empty() && mu <= settings_.stall_mu &&
+                          obj_value - best_cost_ <= settings_.stall_hover * scale &&
+                          best_cost_ - obj_value <= settings_.stall_hover_below * scale;
     const bool improved =
         std::isfinite(window_cost_)
             ? best_cost_ < window_cost_ - settings_.stall_change * std::abs(window_cost_)
@@ -176,8 +180,14 @@ class PlannerTnlp : public Ipopt::TNLP {
         jac_ = std::move(jac);
         jac_at_ = at;
       }
-      HessianModel& h = hessians_[obj_factor == 0.0 ? 1 : 0];
-      if (!h.bfgs) h.bfgs.emplace(n);
+      const bool restoration = obj_factor == 0.0;
+      HessianModel& h = hessians_[restoration ? 1 : 0];
+      if (!h.bfgs) {
+        if (!restoration && initial_hessian_ && initial_hessian_->size() == n)
+          h.bfgs = *initial_hessian_;
+        else
+          h.bfgs.emplace(n);
+      }
       if (!h.at.empty() && h.at != at) {
         const std::vector<double> now = lagrangian_gradient(obj_factor, grad_, jac_, lambda),
                                   before = lagrangian_gradient(obj_factor, h.grad, h.jac, lambda);
@@ -203,6 +213,7 @@ class PlannerTnlp : public Ipopt::TNLP {
     out_.cost = obj_value;
     out_.restart_x = best_x_.empty() ? out_.x : best_x_;
     out_.restart_feasible = !best_x_.empty();
+    out_.hessian = hessians_[0].bfgs;
     if (stalled_) {
       out_.x = best_x_;
       out_.cost = best_cost_;
@@ -233,20 +244,57 @@ class PlannerTnlp : public Ipopt::TNLP {
     return out;
   }
 
-  // Keeps X when it meets every equality to constr_viol_tol and every inequality to its limit
-  // (to stall_constr_viol relative to the limit's scale: the planning limits carry the margin)
-  // with a lower cost than the best so far.
-  void remember_if_feasible(Index n, const Number* x, Index m, const Number* g) {
+  // 0 when G meets every equality to constr_viol_tol and every inequality to its limit (to
+  // stall_constr_viol relative to the limit's scale: the planning limits carry the margin); 1
+  // when only inequalities are broken, by at most WORST relative to their scale; 2 otherwise.
+  int violation(Index m, const Number* g, double& worst) const {
+    worst = 0.0;
     for (Index i = 0; i < m; ++i) {
       const double lo = g_lo_[static_cast<size_t>(i)], hi = g_hi_[static_cast<size_t>(i)];
+      const double scale = std::max(1.0, std::abs(hi));
       if (lo == hi) {
-        if (!(std::abs(g[i] - hi) <= settings_.constr_viol_tol)) return;
-      } else if (!(g[i] <= hi + settings_.stall_constr_viol * std::max(1.0, std::abs(hi)))) {
+        if (!(std::abs(g[i] - hi) <= settings_.constr_viol_tol)) return 2;
+      } else if (!(g[i] <= hi + settings_.stall_constr_viol * scale)) {
+        if (!std::isfinite(g[i])) return 2;
+        worst = std::max(worst, (g[i] - hi) / scale);
+      }
+    }
+    return worst > 0.0 ? 1 : 0;
+  }
+
+  // Keeps X when it meets every row (violation 0) with a lower cost than the best so far; else,
+  // when it breaks inequalities only and by little, the first of its slowed motions
+  // (IpoptSettings::slowed_factors) that meets every row and costs less.
+  void remember_if_feasible(Index n, const Number* x, Index m, const Number* g) {
+    double worst = 0.0;
+    const int v = violation(m, g, worst);
+    if (v == 0) {
+      double cost = 0.0;
+      if (nlp_.cost(x, cost, nullptr) && cost < best_cost_) keep(x, n, cost);
+      return;
+    }
+    if (v == 2 || worst > settings_.slowed_violation) return;
+    std::vector<double> slow, g_slow(static_cast<size_t>(m));
+    for (const double factor : settings_.slowed_factors) {
+      if (!nlp_.slowed(x, factor, slow) || !within_bounds(slow)) return;
+      double cost = 0.0;
+      if (!nlp_.cost(slow.data(), cost, nullptr) || !(cost < best_cost_)) return;
+      if (!nlp_.constraints(slow.data(), g_slow.data())) return;
+      if (violation(m, g_slow.data(), worst) == 0) {
+        keep(slow.data(), n, cost);
+        ++out_.slowed_candidates;
         return;
       }
     }
-    double cost = 0.0;
-    if (!nlp_.cost(x, cost, nullptr) || !(cost < best_cost_)) return;
+  }
+
+  bool within_bounds(const std::vector<double>& x) const {
+    for (size_t i = 0; i < x.size(); ++i)
+      if (!(x[i] >= x_lo_[i] && x[i] <= x_hi_[i])) return false;
+    return true;
+  }
+
+  void keep(const Number* x, Index n, double cost) {
     best_cost_ = cost;
     best_x_.assign(x, x + n);
   }
@@ -254,8 +302,9 @@ class PlannerTnlp : public Ipopt::TNLP {
   SolverNlp& nlp_;
   const std::vector<double>& x0_;
   const IpoptSettings& settings_;
+  const DenseBfgs* initial_hessian_;
   SolveOutcome& out_;
-  std::vector<double> g_lo_, g_hi_;
+  std::vector<double> g_lo_, g_hi_, x_lo_, x_hi_;
   std::vector<double> best_x_;
   double best_cost_ = std::numeric_limits<double>::infinity();
   double window_cost_ = std::numeric_limits<double>::infinity();
@@ -401,10 +450,10 @@ bool set_option(Ipopt::IpoptApplication& app, const std::string& name, const std
 }
 
 SolveOutcome solve_once(SolverNlp& nlp, const std::vector<double>& x0,
-                        const IpoptSettings& settings) {
+                        const IpoptSettings& settings, const DenseBfgs* initial_hessian) {
   std::lock_guard<std::mutex> lock(solver_mutex());
   SolveOutcome out;
-  Ipopt::SmartPtr<PlannerTnlp> tnlp = new PlannerTnlp(nlp, x0, settings, out);
+  Ipopt::SmartPtr<PlannerTnlp> tnlp = new PlannerTnlp(nlp, x0, settings, initial_hessian, out);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
   o.SetStringValue("sb", "yes");  // no banner
@@ -442,11 +491,12 @@ bool restartable(const SolveOutcome& out) {
 }  // namespace
 
 SolveOutcome solve_with_ipopt(SolverNlp& nlp, const std::vector<double>& x0,
-                              const IpoptSettings& settings) {
-  SolveOutcome out = solve_once(nlp, x0, settings);
+                              const IpoptSettings& settings, const DenseBfgs* initial_hessian) {
+  SolveOutcome out = solve_once(nlp, x0, settings, initial_hessian);
   for (int r = 1; r <= settings.restarts && restartable(out); ++r) {
-    SolveOutcome next = solve_once(nlp, out.restart_x, settings);
+    SolveOutcome next = solve_once(nlp, out.restart_x, settings, nullptr);
     next.iterations += out.iterations;
+    next.slowed_candidates += out.slowed_candidates;
     next.seconds += out.seconds;
     next.cpu_seconds += out.cpu_seconds;
     next.restarts = r;
@@ -458,6 +508,10 @@ SolveOutcome solve_with_ipopt(SolverNlp& nlp, const std::vector<double>& x0,
     out = std::move(next);
   }
   return out;
+}
+
+const DenseBfgs* learnt_hessian(const std::optional<SolveOutcome>& start) {
+  return start && start->converged && start->hessian ? &*start->hessian : nullptr;
 }
 
 bool valid_ipopt_option(const std::string& option) {

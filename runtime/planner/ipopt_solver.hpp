@@ -16,10 +16,12 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "runtime/planner/dense_bfgs.hpp"
 #include "runtime/planner/solver_nlp.hpp"
 
 namespace safemotion::planner {
@@ -39,8 +41,11 @@ struct IpoptSettings {
   ///  - the stall rule ("solved_stalled"): every evaluated point that meets the equalities to
   ///    constr_viol_tol and the inequalities to stall_constr_viol (relative to each limit's
   ///    scale) is a candidate; when the best candidate's cost has not improved by stall_change
-  ///    (relative) for this many iterations that hover at its cost (stall_hover) with the
-  ///    barrier parameter down to stall_mu, the solve stops and returns the best candidate.
+  ///    (relative) for this many iterations that hover at its cost (within stall_hover above
+  ///    it and stall_hover_below below it, relative) with the barrier parameter down to
+  ///    stall_mu, the solve stops and returns the best candidate. Below: near the optimum the
+  ///    iterates of the safe rows hover a little under the best candidate's cost, just outside
+  ///    some rows, and may do so for hundreds of iterations before one of them meets every row.
   /// Ipopt's Hessian: a dense damped BFGS matrix of the Lagrangian (dense_bfgs.hpp), handed
   /// to Ipopt as exact; false: Ipopt's limited-memory model with `memory` pairs. The dense
   /// matrix solves the 5 cm step 1.2-2.5x faster (docs/PERFORMANCE.md).
@@ -50,13 +55,23 @@ struct IpoptSettings {
   double stall_constr_viol = 1e-9;
   double stall_complementarity = 1e-7;
   double stall_mu = 1e-6;     // the stall rule counts iterations at mu <= stall_mu
-  double stall_hover = 1e-6;  // whose cost is within this (relative) of the best candidate's
+  double stall_hover = 1e-6;  // whose cost is within this (relative) above the best candidate's
+  double stall_hover_below = 1e-6;  // or within this below it
   /// A solve that stops on the iteration limit, local infeasibility, a failed restoration or a
   /// step it cannot compute starts again, at most this many times, from the best stall-rule
   /// candidate met so far (else its last iterate), with a fresh Ipopt and Hessian model;
   /// iterations and times add up over the starts. On the safe rows Ipopt's filter and BFGS
   /// model can stall far from a point it could still improve.
   int restarts = 0;
+  /// The stall rule's slowed candidates: at an evaluated point that meets the equalities and
+  /// breaks inequalities by at most slowed_violation (relative to each limit's scale), the same
+  /// motion slowed by each factor in turn (SolverNlp::slowed), while it stays within the
+  /// variable bounds and costs less than the best candidate, until one meets every row: that
+  /// one is a candidate. On the safe rows the iterates hover at the optimum's cost just outside
+  /// a few dynamic rows (torque, ZMP, friction), which a motion 0.01-0.3 % slower keeps, and
+  /// otherwise meet every row to the tolerance only now and then. Empty: none tried.
+  std::vector<double> slowed_factors;
+  double slowed_violation = 1e-2;
   int mumps_pivot_order = 6;  // QAMD: 2-3x faster than the automatic choice on these KKT systems
   bool verbose = false;       // Ipopt's iteration log on stdout (print_level 5)
   /// Further Ipopt options, NAME=VALUE, applied last (integer, number or string by the value's
@@ -76,7 +91,11 @@ struct SolveOutcome {
   std::vector<double> restart_x;  // where a restart begins: the best candidate, else x
   bool restart_feasible = false;  // restart_x is a stall-rule candidate (meets the limits)
   int restarts = 0;               // restarts made (IpoptSettings::restarts)
-  std::string error;              // a message from an evaluation that threw, if any
+  int slowed_candidates = 0;      // candidates that were slowed points (IpoptSettings)
+  /// The dense BFGS model of the last start's optimisation phase (dense_hessian), for a solve
+  /// of the same variables to begin with.
+  std::optional<DenseBfgs> hessian;
+  std::string error;  // a message from an evaluation that threw, if any
 };
 
 /// "Ipopt 3.11.9" (the version linked).
@@ -92,7 +111,18 @@ std::vector<std::pair<std::string, std::string>> ipopt_options(const IpoptSettin
 nlohmann::ordered_json ipopt_options_json(const IpoptSettings& settings);
 
 /// Solves NLP from X0. Never throws for solver failures (they are in the status).
+/// INITIAL_HESSIAN (dense_hessian; its size must be the number of variables): the first start's
+/// model of the Lagrangian's Hessian begins there instead of at the identity. A safe solve from
+/// the classical start's optimum takes that start's final model, which has learnt the curvature
+/// of the same cost and constraint functions: on the physical and 3-D steps the safe iterations
+/// fall by a third and the durations reach the optimum more closely (docs/PERFORMANCE.md).
+/// Restarts begin at the identity.
 SolveOutcome solve_with_ipopt(SolverNlp& nlp, const std::vector<double>& x0,
-                              const IpoptSettings& settings);
+                              const IpoptSettings& settings,
+                              const DenseBfgs* initial_hessian = nullptr);
+
+/// The Hessian model for a solve from START's point (solve_with_ipopt's INITIAL_HESSIAN):
+/// START's final model when it converged and has one, else null (the identity).
+const DenseBfgs* learnt_hessian(const std::optional<SolveOutcome>& start);
 
 }  // namespace safemotion::planner

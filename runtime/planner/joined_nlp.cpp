@@ -53,6 +53,25 @@ int JoinedNlp::first_row(size_t p) const {
 
 int JoinedNlp::rows_of(size_t p) const { return parts_[p].nlp->num_constraints() - first_row(p); }
 
+bool JoinedNlp::slowed(const double* y, double factor, std::vector<double>& out) const {
+  out.assign(y, y + n_);
+  std::vector<bool> set(static_cast<size_t>(n_), false);
+  std::vector<double> slowed_part;
+  for (size_t p = 0; p < parts_.size(); ++p) {
+    const JoinedPart& part = parts_[p];
+    const std::vector<double> x = part_variables(p, y);
+    if (!part.nlp->slowed(x.data(), factor, slowed_part)) return false;
+    for (size_t k = 0; k < x.size(); ++k) {
+      const size_t j = static_cast<size_t>(part.index[k]);
+      const double v = part.sign[k] * slowed_part[k];
+      if (set[j] && out[j] != v) return false;  // a duration of one part, not of another
+      out[j] = v;
+      set[j] = true;
+    }
+  }
+  return true;
+}
+
 std::vector<double> JoinedNlp::part_variables(size_t p, const double* y) const {
   const JoinedPart& part = parts_[p];
   std::vector<double> x(part.index.size());

@@ -35,6 +35,9 @@ class JoinedNlp : public SolverNlp {
   bool constraints(const double* y, double* g) override;
   const std::vector<std::pair<int, int>>& jacobian_structure() const override { return structure_; }
   bool jacobian_values(const double* y, double* values) override;
+  /// Every part slowed by FACTOR; false when a joined variable is a duration of one part and
+  /// not of another (the parts would not agree on its slowed value).
+  bool slowed(const double* y, double factor, std::vector<double>& out) const override;
 
   /// Part P's variables at Y.
   std::vector<double> part_variables(size_t p, const double* y) const;

@@ -152,6 +152,12 @@ bool PlannerNlp::jacobian_values(const double* x, double* values) {
   return true;
 }
 
+bool PlannerNlp::slowed(const double* x, double factor, std::vector<double>& out) const {
+  out.assign(x, x + num_variables());
+  out[CyclicMap::kDurationIndex] *= factor;
+  return true;
+}
+
 void PlannerNlp::variable_bounds(std::vector<double>& lo, std::vector<double>& hi) const {
   const int n = num_variables();
   lo.assign(static_cast<size_t>(n), -kInf);

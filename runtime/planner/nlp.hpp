@@ -117,6 +117,8 @@ class PlannerNlp : public SolverNlp {
   /// structure are exactly 0.
   const std::vector<std::pair<int, int>>& jacobian_structure() const override { return structure_; }
   bool jacobian_values(const double* x, double* values) override;
+  /// X with T multiplied by FACTOR.
+  bool slowed(const double* x, double factor, std::vector<double>& out) const override;
 
   /// Where each inequality row's gradient is taken at x (the grid point, or the middle of the
   /// worst sub-interval), after constraints(x).

@@ -84,16 +84,24 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
              {{"iterations", settings.stall_iterations},
               {"change", settings.stall_change},
               {"hover", settings.stall_hover},
-              {"mu", settings.stall_mu}}}};
+              {"hover_below", settings.stall_hover_below},
+              {"mu", settings.stall_mu},
+              {"slowed_factors", settings.slowed_factors},
+              {"slowed_violation", settings.slowed_violation},
+              {"slowed_candidates", r.solve.slowed_candidates}}}};
   if (r.image_inequalities > 0)
     j["image_inequalities"] = {
         {"rows", r.image_inequalities},
         {"note", "the rows of the step's mirror image on the other sole, held by the same solve"}};
   if (r.classical_start) {
     const SolveOutcome& c = *r.classical_start;
-    j["start"] = {{"method", "classical"}, {"grid", problem.discretisation.grid},
-                  {"status", c.status},    {"iterations", c.iterations},
-                  {"seconds", c.seconds},  {"used", c.converged && !c.x.empty()}};
+    j["start"] = {{"method", "classical"},
+                  {"grid", problem.discretisation.grid},
+                  {"status", c.status},
+                  {"iterations", c.iterations},
+                  {"seconds", c.seconds},
+                  {"used", c.converged && !c.x.empty()},
+                  {"hessian_handed_on", learnt_hessian(r.classical_start) != nullptr}};
   }
   return j;
 }
@@ -241,14 +249,15 @@ std::unique_ptr<PlannerNlp> image_nlp(const PlanOptions::Image& image, const Pro
 /// IMAGE is set: one joined program over the step's variables.
 SolveOutcome solve_step(PlannerNlp& nlp, PlannerNlp* image,
                         const std::function<Trajectory(const Trajectory&)>& map,
-                        const std::vector<double>& start, const IpoptSettings& settings) {
-  if (!image) return solve_with_ipopt(nlp, start, settings);
+                        const std::vector<double>& start, const IpoptSettings& settings,
+                        const DenseBfgs* initial_hessian) {
+  if (!image) return solve_with_ipopt(nlp, start, settings, initial_hessian);
   std::vector<int> all(static_cast<size_t>(nlp.num_variables()));
   for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
   JoinedNlp joined(
       nlp.num_variables(),
       {{&nlp, all, std::vector<double>(all.size(), 1.0), 1.0, true}, image_part(nlp, *image, map)});
-  return solve_with_ipopt(joined, start, settings);
+  return solve_with_ipopt(joined, start, settings, initial_hessian);
 }
 
 }  // namespace
@@ -261,7 +270,9 @@ IpoptSettings solver_settings(const Problem& problem, int variables, const PlanO
   settings.stall_iterations = kStallIterations;
   settings.stall_change = problem.solver.stall_change;
   settings.stall_hover = problem.solver.stall_hover;
+  settings.stall_hover_below = problem.solver.stall_hover_below.value_or(settings.stall_hover);
   settings.restarts = problem.solver.restarts;
+  settings.slowed_factors = {1.0001, 1.0003, 1.001, 1.003};
   settings.verbose = options.verbose;
   settings.extra_options = options.ipopt_options;
   return settings;
@@ -308,7 +319,8 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }
   const std::unique_ptr<PlannerNlp> image_rows = image ? image_nlp(*image, problem) : nullptr;
-  r.solve = solve_step(nlp, image_rows.get(), map, start, settings);
+  r.solve =
+      solve_step(nlp, image_rows.get(), map, start, settings, learnt_hessian(r.classical_start));
   r.image_inequalities = image_rows ? image_rows->num_inequalities() : 0;
   r.counters = nlp.counters();
   r.status = r.solve.status;

@@ -25,6 +25,13 @@ class SolverNlp {
   virtual const std::vector<std::pair<int, int>>& jacobian_structure() const = 0;
   /// The Jacobian's values at x in jacobian_structure()'s order.
   virtual bool jacobian_values(const double* x, double* values) = 0;
+  /// In OUT, the same motion as x traversed FACTOR times slower (every duration multiplied by
+  /// FACTOR, nothing else changed); false when the program cannot say. The stall rule tries
+  /// such points as candidates (IpoptSettings::slowed_factors): they are checked like any other.
+  virtual bool slowed(const double* x, double factor, std::vector<double>& out) const {
+    (void)x, (void)factor, (void)out;
+    return false;
+  }
 };
 
 }  // namespace safemotion::planner

@@ -92,7 +92,8 @@ StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, cons
     r.classical_start = solve_with_ipopt(joined_grid, y, settings);
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }
-  r.solve = solve_with_ipopt(safe_method ? joined : joined_grid, start, settings);
+  r.solve = solve_with_ipopt(safe_method ? joined : joined_grid, start, settings,
+                             learnt_hessian(r.classical_start));
   if (!r.solve.converged || r.solve.x.empty()) {
     r.message = "steps 1 and 2, solved together: the solver stopped with status " + r.solve.status +
                 " after " + std::to_string(r.solve.iterations) + " iterations";

@@ -65,9 +65,11 @@ struct SolverSettings {
   bool classical_start = false;
   /// The stall rule (IpoptSettings): stop at the best feasible point when its cost has not
   /// improved by stall_change (relative) over 10 iterations that hover within stall_hover
-  /// (relative) of it. Termination only: the result is certified like any other.
+  /// (relative) above it or stall_hover_below (relative; unset: stall_hover) below it.
+  /// Termination only: the result is certified like any other.
   double stall_change = 1e-8;
   double stall_hover = 1e-6;
+  std::optional<double> stall_hover_below;
 };
 
 /// walk: several steps, alternating the stance sole (runtime/planner/walk.hpp).

@@ -623,9 +623,9 @@ void parse_discretisation(const Reader& r, const Value& v, Discretisation& d) {
 }
 
 void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
-  const Block b(
-      r, v,
-      {"tol", "max_iterations", "restarts", "margin", "start", "stall_change", "stall_hover"});
+  const Block b(r, v,
+                {"tol", "max_iterations", "restarts", "margin", "start", "stall_change",
+                 "stall_hover", "stall_hover_below"});
   if (const Value* x = b.find("tol")) {
     s.tol = r.number_where(*x, "a number > 0", [](double t) { return t > 0.0; });
   }
@@ -641,6 +641,9 @@ void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
   };
   fraction("stall_change", s.stall_change);
   fraction("stall_hover", s.stall_hover);
+  double below = 0.0;
+  fraction("stall_hover_below", below);
+  if (below > 0.0) s.stall_hover_below = below;
   if (const Value* x = b.find("start")) {
     const std::vector<std::string> starts = {"random", "classical"};
     s.classical_start = r.choice(*x, starts) == 1;

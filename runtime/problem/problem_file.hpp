@@ -50,7 +50,8 @@
 //                     form: natural | centered | taylor, order: 1..4, tol: >= 0 }
 //   solver:         { tol: > 0, max_iterations: >= 1, restarts: >= 0, margin: >= 0,
 //                     start: random | classical, stall_change: (0, 0.01],
-//                     stall_hover: (0, 0.01] }  start classical: a safe solve starts where the
+//                     stall_hover: (0, 0.01], stall_hover_below: (0, 0.01] }
+//                                               start classical: a safe solve starts where the
 //                                               classical one (from the random guess) ends;
 //                                               stall_*: the stall rule (ipopt_solver.hpp)
 //   seed:           NON-NEGATIVE INTEGER

@@ -10,6 +10,7 @@ add_executable(test_planner
   test_image_headroom.cpp
   test_joined_nlp.cpp
   test_walk_turn.cpp
+  test_stall_rule.cpp
 )
 target_include_directories(test_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_planner PRIVATE safemotion_planner safemotion_shipped GTest::gtest_main)

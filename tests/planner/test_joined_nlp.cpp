@@ -183,5 +183,53 @@ TEST(JoinedNlp, RefusesWhatIsNotASignedSelection) {
   EXPECT_THROW(JoinedNlp(n, {{&a, outside, plus, 1.0, true}}), InternalError);
 }
 
+TEST(PlannerNlp, SlowedIsTheSamePathAtALongerDuration) {
+  Step s;
+  PlannerNlp& a = *s.nlp;
+  const std::vector<double> x = point(a, s);
+  std::vector<double> slow;
+  ASSERT_TRUE(a.slowed(x.data(), 1.25, slow));
+  const Trajectory t = a.trajectory(x.data()), u = a.trajectory(slow.data());
+  EXPECT_DOUBLE_EQ(u.duration(), 1.25 * t.duration());
+  for (double sv : {0.0, 0.3, 0.77, 1.0}) {
+    const TrajectorySample p = t.sample(sv), q = u.sample(sv);
+    for (size_t i = 0; i < p.q.size(); ++i) {
+      EXPECT_EQ(q.q[i], p.q[i]) << "joint " << i << " at s = " << sv;
+      EXPECT_NEAR(q.qd[i], p.qd[i] / 1.25, 1e-12 * (1.0 + std::abs(p.qd[i])));
+      EXPECT_NEAR(q.qdd[i], p.qdd[i] / (1.25 * 1.25), 1e-12 * (1.0 + std::abs(p.qdd[i])));
+    }
+  }
+}
+
+TEST(JoinedNlp, SlowedSlowsEveryPartsDuration) {
+  Step s, t;
+  PlannerNlp &a = *s.nlp, &b = *t.nlp;
+  const int n = a.num_variables();
+  const std::vector<double> plus(static_cast<size_t>(n), 1.0);
+  // Part b's duration is the last joined variable, negated; its control points are a's, shifted.
+  JoinedPart second{&b, identity(n), plus, 1.0, true};
+  second.index[0] = n;
+  second.sign[0] = -1.0;
+  for (int k = 1; k < n; ++k) second.index[static_cast<size_t>(k)] = k;
+  JoinedNlp joined(n + 1, {{&a, identity(n), plus, 1.0, true}, second});
+  std::vector<double> y = point(a, s);
+  y.push_back(-0.6);
+  std::vector<double> slow;
+  ASSERT_TRUE(joined.slowed(y.data(), 1.5, slow));
+  ASSERT_EQ(slow.size(), y.size());
+  EXPECT_EQ(slow[0], 1.5 * y[0]);
+  EXPECT_EQ(slow[static_cast<size_t>(n)], 1.5 * y[static_cast<size_t>(n)]);
+  for (int k = 1; k < n; ++k) EXPECT_EQ(slow[static_cast<size_t>(k)], y[static_cast<size_t>(k)]);
+
+  // A joined variable that is one part's duration and another's control point: no answer.
+  JoinedNlp crossed(n, {{&a, identity(n), plus, 1.0, true}, reversed(b)});
+  JoinedPart swapped = reversed(b);
+  std::swap(swapped.index[0], swapped.index[1]);
+  JoinedNlp mixed(n, {{&a, identity(n), plus, 1.0, true}, swapped});
+  const std::vector<double> x = point(a, s);
+  EXPECT_TRUE(crossed.slowed(x.data(), 1.5, slow));
+  EXPECT_FALSE(mixed.slowed(x.data(), 1.5, slow));
+}
+
 }  // namespace
 }  // namespace safemotion::planner

@@ -100,6 +100,12 @@ TEST(ProblemFile, ShippedPhysicalStep) {
   EXPECT_TRUE(p.solver.classical_start);
   EXPECT_EQ(p.solver.stall_change, 1e-5);
   EXPECT_EQ(p.solver.stall_hover, 1e-4);
+  EXPECT_EQ(p.solver.stall_hover_below, 1e-3);
+}
+
+TEST(ProblemFile, StallHoverBelowIsUnsetUnlessStated) {
+  EXPECT_FALSE(parse_text(std::string(kModel) + "solver: {stall_hover: 0.001}")
+                   .solver.stall_hover_below.has_value());
 }
 
 TEST(ProblemFile, JointPositionsAtTheEnds) {
@@ -271,8 +277,8 @@ TEST(ProblemFile, UnknownKeyWithoutANearMissListsTheKeys) {
   const std::string message =
       user_error([] { parse_text(std::string(kModel) + "solver: {fancy: 1}"); });
   EXPECT_NE(message.find("inline.yaml:2:10: solver.fancy: unknown key; hint: the keys in solver "
-                         "are tol, max_iterations, restarts, margin, start, stall_change and "
-                         "stall_hover"),
+                         "are tol, max_iterations, restarts, margin, start, stall_change, "
+                         "stall_hover and stall_hover_below"),
             std::string::npos)
       << message;
 }
@@ -475,6 +481,8 @@ const Malformed kMalformed[] = {
     {"solver_restarts_negative", "solver.restarts: expected an integer >= 0, got '-1'"},
     {"solver_start_unknown", "solver.start: expected one of random or classical, got 'grid'"},
     {"solver_stall_change_too_large", "solver.stall_change: expected a number in (0, 0.01], got 0.5"},
+    {"solver_stall_hover_below_zero",
+     "solver.stall_hover_below: expected a number in (0, 0.01], got 0"},
     {"swing_lift_below_clearance",
      "swing.lift: expected a height above the clearance (metres), got 0.25"},
     {"swing_lift_window_inverted",
