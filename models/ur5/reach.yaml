@@ -41,7 +41,8 @@ discretisation:
   order: 4
 
 # The safe solve starts where the classical one (15 nodes) ends; margin keeps every certified
-# bound strictly inside its limit; the stall rule stops once the cost stops improving.
+# bound strictly inside its limit; the stall rule stops once the cost stops improving (over
+# iterations within 1e-4 above the best feasible cost or 1e-3 below it).
 solver:
   tol: 1.0e-8
   max_iterations: 1000
@@ -49,5 +50,6 @@ solver:
   start: classical
   stall_change: 1.0e-5
   stall_hover: 1.0e-4
+  stall_hover_below: 1.0e-3
 
 seed: 1
