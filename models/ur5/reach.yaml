@@ -30,8 +30,8 @@ duration: [0.05, 5.0]                 # bounds on the motion's duration T, secon
 
 cost: time
 
-# Certified over 10 time intervals, each bounded by order-4 Taylor forms over 8 sub-intervals.
-# With 5 intervals the solve does not converge in 1000 iterations.
+# Certified over 10 time intervals, each bounded by order-4 Taylor forms over 8 sub-intervals
+# (2 intervals certify too, a 0.2 % longer motion; 1 interval of 2 does not converge).
 discretisation:
   method: safe
   grid: 15

@@ -217,6 +217,7 @@ class PlannerTnlp : public Ipopt::TNLP {
     if (stalled_) {
       out_.x = best_x_;
       out_.cost = best_cost_;
+      out_.x_slowed = best_slowed_;
     }
   }
 
@@ -244,44 +245,56 @@ class PlannerTnlp : public Ipopt::TNLP {
     return out;
   }
 
-  // 0 when G meets every equality to constr_viol_tol and every inequality to its limit (to
-  // stall_constr_viol relative to the limit's scale: the planning limits carry the margin); 1
-  // when only inequalities are broken, by at most WORST relative to their scale; 2 otherwise.
-  int violation(Index m, const Number* g, double& worst) const {
+  enum class Rows { Met, InequalitiesBroken, Unusable };
+
+  // Met when G meets every equality to constr_viol_tol and every inequality to its limit (to
+  // stall_constr_viol relative to the limit's scale: the planning limits carry the margin);
+  // InequalitiesBroken when only inequalities are broken, by at most WORST relative to their
+  // scale; Unusable when an equality is missed or a row is not finite.
+  Rows check_rows(Index m, const Number* g, double& worst) const {
     worst = 0.0;
     for (Index i = 0; i < m; ++i) {
       const double lo = g_lo_[static_cast<size_t>(i)], hi = g_hi_[static_cast<size_t>(i)];
       const double scale = std::max(1.0, std::abs(hi));
       if (lo == hi) {
-        if (!(std::abs(g[i] - hi) <= settings_.constr_viol_tol)) return 2;
+        if (!(std::abs(g[i] - hi) <= settings_.constr_viol_tol)) return Rows::Unusable;
       } else if (!(g[i] <= hi + settings_.stall_constr_viol * scale)) {
-        if (!std::isfinite(g[i])) return 2;
+        if (!std::isfinite(g[i])) return Rows::Unusable;
         worst = std::max(worst, (g[i] - hi) / scale);
       }
     }
-    return worst > 0.0 ? 1 : 0;
+    return worst > 0.0 ? Rows::InequalitiesBroken : Rows::Met;
   }
 
-  // Keeps X when it meets every row (violation 0) with a lower cost than the best so far; else,
-  // when it breaks inequalities only and by little, the first of its slowed motions
+  // Keeps X when it meets every row with a lower cost than the best so far; else, when it breaks
+  // inequalities only and by little, the first of its slowed motions
   // (IpoptSettings::slowed_factors) that meets every row and costs less.
   void remember_if_feasible(Index n, const Number* x, Index m, const Number* g) {
     double worst = 0.0;
-    const int v = violation(m, g, worst);
-    if (v == 0) {
+    const Rows rows = check_rows(m, g, worst);
+    if (rows == Rows::Met) {
       double cost = 0.0;
-      if (nlp_.cost(x, cost, nullptr) && cost < best_cost_) keep(x, n, cost);
+      if (nlp_.cost(x, cost, nullptr) && cost < best_cost_) keep(x, n, cost, false);
       return;
     }
-    if (v == 2 || worst > settings_.slowed_violation) return;
+    if (rows == Rows::Unusable || worst > settings_.slowed_violation) return;
+    try {
+      try_slowed(n, x, m);
+    } catch (const std::exception&) {
+      // A slowed point that cannot be evaluated is no candidate; X's own evaluation stands.
+    }
+  }
+
+  void try_slowed(Index n, const Number* x, Index m) {
     std::vector<double> slow, g_slow(static_cast<size_t>(m));
+    double worst = 0.0;
     for (const double factor : settings_.slowed_factors) {
       if (!nlp_.slowed(x, factor, slow) || !within_bounds(slow)) return;
       double cost = 0.0;
       if (!nlp_.cost(slow.data(), cost, nullptr) || !(cost < best_cost_)) return;
       if (!nlp_.constraints(slow.data(), g_slow.data())) return;
-      if (violation(m, g_slow.data(), worst) == 0) {
-        keep(slow.data(), n, cost);
+      if (check_rows(m, g_slow.data(), worst) == Rows::Met) {
+        keep(slow.data(), n, cost, true);
         ++out_.slowed_candidates;
         return;
       }
@@ -294,9 +307,10 @@ class PlannerTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  void keep(const Number* x, Index n, double cost) {
+  void keep(const Number* x, Index n, double cost, bool slowed) {
     best_cost_ = cost;
     best_x_.assign(x, x + n);
+    best_slowed_ = slowed;
   }
 
   SolverNlp& nlp_;
@@ -306,6 +320,7 @@ class PlannerTnlp : public Ipopt::TNLP {
   SolveOutcome& out_;
   std::vector<double> g_lo_, g_hi_, x_lo_, x_hi_;
   std::vector<double> best_x_;
+  bool best_slowed_ = false;  // best_x_ is a slowed point
   double best_cost_ = std::numeric_limits<double>::infinity();
   double window_cost_ = std::numeric_limits<double>::infinity();
   Index window_start_ = 0;

@@ -92,6 +92,7 @@ struct SolveOutcome {
   bool restart_feasible = false;  // restart_x is a stall-rule candidate (meets the limits)
   int restarts = 0;               // restarts made (IpoptSettings::restarts)
   int slowed_candidates = 0;      // candidates that were slowed points (IpoptSettings)
+  bool x_slowed = false;          // x is one of them (a stalled solve's best candidate)
   /// The dense BFGS model of the last start's optimisation phase (dense_hessian), for a solve
   /// of the same variables to begin with.
   std::optional<DenseBfgs> hessian;
@@ -114,8 +115,8 @@ nlohmann::ordered_json ipopt_options_json(const IpoptSettings& settings);
 /// INITIAL_HESSIAN (dense_hessian; its size must be the number of variables): the first start's
 /// model of the Lagrangian's Hessian begins there instead of at the identity. A safe solve from
 /// the classical start's optimum takes that start's final model, which has learnt the curvature
-/// of the same cost and constraint functions: on the physical and 3-D steps the safe iterations
-/// fall by a third and the durations reach the optimum more closely (docs/PERFORMANCE.md).
+/// of the same cost and constraint functions: on the physical step the median safe solve took
+/// 0.88 s instead of 1.05 s and its durations came closer to the optimum (docs/PERFORMANCE.md).
 /// Restarts begin at the identity.
 SolveOutcome solve_with_ipopt(SolverNlp& nlp, const std::vector<double>& x0,
                               const IpoptSettings& settings,

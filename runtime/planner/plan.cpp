@@ -101,7 +101,7 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
                   {"iterations", c.iterations},
                   {"seconds", c.seconds},
                   {"used", c.converged && !c.x.empty()},
-                  {"hessian_handed_on", learnt_hessian(r.classical_start) != nullptr}};
+                  {"hessian_handed_on", r.hessian_handed_on}};
   }
   return j;
 }
@@ -319,8 +319,14 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }
   const std::unique_ptr<PlannerNlp> image_rows = image ? image_nlp(*image, problem) : nullptr;
-  r.solve =
-      solve_step(nlp, image_rows.get(), map, start, settings, learnt_hessian(r.classical_start));
+  // The classical start's Hessian model, for a step solved alone: with the image's rows beside
+  // the step's (and in the turning walk's pair, step_pair.cpp) it led the safe solve to worse
+  // local optima (walk seed 1: steps of 0.534 s instead of 0.483 s; the 0.02 rad turn: 0.905 s
+  // instead of 0.554 s; docs/PERFORMANCE.md).
+  const DenseBfgs* learnt = learnt_hessian(r.classical_start);
+  r.hessian_handed_on = learnt && !image_rows;
+  r.solve = solve_step(nlp, image_rows.get(), map, start, settings,
+                       r.hessian_handed_on ? learnt : nullptr);
   r.image_inequalities = image_rows ? image_rows->num_inequalities() : 0;
   r.counters = nlp.counters();
   r.status = r.solve.status;

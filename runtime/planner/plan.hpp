@@ -74,6 +74,9 @@ struct PlanResult {
   std::vector<Violation> failed_violations;  // the five largest, relative to max(1, |limit|)
   SolveOutcome solve;
   std::optional<SolveOutcome> classical_start;  // solver.start: classical, for a safe solve
+  /// The safe solve began with the classical start's Hessian model (a step solved alone; see
+  /// plan.cpp for why not with its image's rows).
+  bool hessian_handed_on = false;
   int image_inequalities = 0;  // the image's rows the solve also held (PlanOptions::image)
   NlpCounters counters;
   std::vector<double> x0;

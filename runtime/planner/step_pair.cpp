@@ -92,8 +92,9 @@ StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, cons
     r.classical_start = solve_with_ipopt(joined_grid, y, settings);
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }
-  r.solve = solve_with_ipopt(safe_method ? joined : joined_grid, start, settings,
-                             learnt_hessian(r.classical_start));
+  // Not the classical start's Hessian model (plan.cpp's reason): with it the 0.02 rad turn's
+  // steps came out 0.905 s long instead of 0.554 s.
+  r.solve = solve_with_ipopt(safe_method ? joined : joined_grid, start, settings);
   if (!r.solve.converged || r.solve.x.empty()) {
     r.message = "steps 1 and 2, solved together: the solver stopped with status " + r.solve.status +
                 " after " + std::to_string(r.solve.iterations) + " iterations";
@@ -108,6 +109,8 @@ StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, cons
                          {"iterations", r.solve.iterations},
                          {"restarts", r.solve.restarts},
                          {"seconds", r.solve.seconds},
+                         {"slowed_candidates", r.solve.slowed_candidates},
+                         {"hessian_handed_on", false},
                          {"variables", safe.variables},
                          {"rows", joined.num_constraints()}}}};
   const std::vector<double> pa = joined.part_variables(0, r.solve.x.data());

@@ -634,16 +634,12 @@ void parse_solver(const Reader& r, const Value& v, SolverSettings& s) {
   if (const Value* x = b.find("margin")) {
     s.margin = r.number_where(*x, "a number >= 0", [](double m) { return m >= 0.0; });
   }
-  auto fraction = [&](const char* key, double& out) {
-    if (const Value* x = b.find(key))
-      out =
-          r.number_where(*x, "a number in (0, 0.01]", [](double f) { return f > 0 && f <= 0.01; });
+  auto fraction = [&](const Value& x) {
+    return r.number_where(x, "a number in (0, 0.01]", [](double f) { return f > 0 && f <= 0.01; });
   };
-  fraction("stall_change", s.stall_change);
-  fraction("stall_hover", s.stall_hover);
-  double below = 0.0;
-  fraction("stall_hover_below", below);
-  if (below > 0.0) s.stall_hover_below = below;
+  if (const Value* x = b.find("stall_change")) s.stall_change = fraction(*x);
+  if (const Value* x = b.find("stall_hover")) s.stall_hover = fraction(*x);
+  if (const Value* x = b.find("stall_hover_below")) s.stall_hover_below = fraction(*x);
   if (const Value* x = b.find("start")) {
     const std::vector<std::string> starts = {"random", "classical"};
     s.classical_start = r.choice(*x, starts) == 1;

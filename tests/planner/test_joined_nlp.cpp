@@ -206,7 +206,7 @@ TEST(JoinedNlp, SlowedSlowsEveryPartsDuration) {
   PlannerNlp &a = *s.nlp, &b = *t.nlp;
   const int n = a.num_variables();
   const std::vector<double> plus(static_cast<size_t>(n), 1.0);
-  // Part b's duration is the last joined variable, negated; its control points are a's, shifted.
+  // Part b's duration is the last joined variable, negated; its control points are a's.
   JoinedPart second{&b, identity(n), plus, 1.0, true};
   second.index[0] = n;
   second.sign[0] = -1.0;
@@ -221,13 +221,14 @@ TEST(JoinedNlp, SlowedSlowsEveryPartsDuration) {
   EXPECT_EQ(slow[static_cast<size_t>(n)], 1.5 * y[static_cast<size_t>(n)]);
   for (int k = 1; k < n; ++k) EXPECT_EQ(slow[static_cast<size_t>(k)], y[static_cast<size_t>(k)]);
 
-  // A joined variable that is one part's duration and another's control point: no answer.
-  JoinedNlp crossed(n, {{&a, identity(n), plus, 1.0, true}, reversed(b)});
+  // Both parts' durations on one joined variable: an answer. A joined variable that is one part's
+  // duration and another's control point: none.
+  JoinedNlp shared(n, {{&a, identity(n), plus, 1.0, true}, reversed(b)});
   JoinedPart swapped = reversed(b);
   std::swap(swapped.index[0], swapped.index[1]);
   JoinedNlp mixed(n, {{&a, identity(n), plus, 1.0, true}, swapped});
   const std::vector<double> x = point(a, s);
-  EXPECT_TRUE(crossed.slowed(x.data(), 1.5, slow));
+  EXPECT_TRUE(shared.slowed(x.data(), 1.5, slow));
   EXPECT_FALSE(mixed.slowed(x.data(), 1.5, slow));
 }
 

@@ -72,11 +72,17 @@ TEST_F(StallRule, SlowedCandidatesMeetEveryPlanningRow) {
   EXPECT_EQ(shipped->document->extra["solver"]["stall_rule"]["slowed_candidates"],
             shipped->solve.slowed_candidates);
 
-  // The plan returned meets every row the solver was given (with the margin) to the stall
-  // rule's tolerance, and every equality.
+  // The plan returned is a slowed candidate: it meets every row the solver was given (with the
+  // margin) to the stall rule's tolerance, every equality, and the variable bounds.
+  EXPECT_TRUE(shipped->solve.x_slowed);
   const std::unique_ptr<PlannerNlp> nlp = planning_nlp(problem, *mk, MethodKind::Safe);
   std::vector<double> g(static_cast<size_t>(nlp->num_constraints())), lo, hi;
   ASSERT_TRUE(nlp->constraints(shipped->solve.x.data(), g.data()));
+  nlp->variable_bounds(lo, hi);
+  for (size_t k = 0; k < lo.size(); ++k) {
+    EXPECT_GE(shipped->solve.x[k], lo[k]) << "variable " << k;
+    EXPECT_LE(shipped->solve.x[k], hi[k]) << "variable " << k;
+  }
   nlp->constraint_bounds(lo, hi);
   const IpoptSettings settings = solver_settings(problem, nlp->num_variables(), {});
   for (size_t i = 0; i < g.size(); ++i) {
@@ -94,6 +100,7 @@ TEST_F(StallRule, SlowedCandidatesMeetEveryPlanningRow) {
   none.restarts = 0;
   const SolveOutcome plain = safe_solve(none, learnt_hessian(shipped->classical_start));
   EXPECT_EQ(plain.slowed_candidates, 0);
+  EXPECT_FALSE(plain.x_slowed);
   EXPECT_EQ(plain.status, "max_iterations");
 }
 

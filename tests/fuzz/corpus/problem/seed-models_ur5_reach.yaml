@@ -34,5 +34,6 @@ solver:
   start: classical
   stall_change: 1.0e-5
   stall_hover: 1.0e-4
+  stall_hover_below: 1.0e-3
 
 seed: 1
