@@ -11,6 +11,8 @@ add_library(safemotion_planner
   setup.cpp
   initial_guess.cpp
   dense_bfgs.cpp
+  kkt_factor.cpp
+  ma27_interface.cpp
   ipopt_solver.cpp
   certify.cpp
   continuity.cpp

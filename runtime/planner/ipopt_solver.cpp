@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "runtime/planner/dense_bfgs.hpp"
+#include "runtime/planner/ma27_interface.hpp"
 
 namespace safemotion::planner {
 namespace {
@@ -42,6 +43,7 @@ class PlannerTnlp : public Ipopt::TNLP {
       : nlp_(nlp), x0_(x0), settings_(settings), initial_hessian_(initial_hessian), out_(out) {
     nlp_.constraint_bounds(g_lo_, g_hi_);
     nlp_.variable_bounds(x_lo_, x_hi_);
+    map_rows();
   }
 
   /// Whether the solve stopped on the stall rule (IpoptSettings::stall_iterations); the best
@@ -51,8 +53,8 @@ class PlannerTnlp : public Ipopt::TNLP {
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
     n = nlp_.num_variables();
-    m = nlp_.num_constraints();
-    nnz_jac_g = static_cast<Index>(nlp_.jacobian_structure().size());
+    m = static_cast<Index>(rows_.size());
+    nnz_jac_g = static_cast<Index>(structure_.size());
     nnz_h_lag = settings_.dense_hessian ? n * (n + 1) / 2 : 0;
     index_style = C_STYLE;
     return true;
@@ -66,10 +68,16 @@ class PlannerTnlp : public Ipopt::TNLP {
       x_l[i] = to_ipopt(lo[static_cast<size_t>(i)]);
       x_u[i] = to_ipopt(hi[static_cast<size_t>(i)]);
     }
-    nlp_.constraint_bounds(lo, hi);
     for (Index i = 0; i < m; ++i) {
-      g_l[i] = to_ipopt(lo[static_cast<size_t>(i)]);
-      g_u[i] = to_ipopt(hi[static_cast<size_t>(i)]);
+      const size_t r = static_cast<size_t>(rows_[static_cast<size_t>(i)].row);
+      double l = g_lo_[r], u = g_hi_[r];
+      const int neg = rows_[static_cast<size_t>(i)].negated;
+      if (neg >= 0) {  // -g in [lo, hi]: g in [-hi, -lo]
+        l = std::max(l, -g_hi_[static_cast<size_t>(neg)]);
+        u = std::min(u, -g_lo_[static_cast<size_t>(neg)]);
+      }
+      g_l[i] = to_ipopt(l);
+      g_u[i] = to_ipopt(u);
     }
     return true;
   }
@@ -99,8 +107,12 @@ class PlannerTnlp : public Ipopt::TNLP {
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     return guarded([&] {
-      if (!nlp_.constraints(x, g)) return false;
-      if (settings_.stall_iterations > 0) remember_if_feasible(n, x, m, g);
+      all_g_.resize(g_lo_.size());
+      if (!nlp_.constraints(x, all_g_.data())) return false;
+      for (Index i = 0; i < m; ++i)
+        g[i] = all_g_[static_cast<size_t>(rows_[static_cast<size_t>(i)].row)];
+      if (settings_.stall_iterations > 0)
+        remember_if_feasible(n, x, static_cast<Index>(all_g_.size()), all_g_.data());
       return true;
     });
   }
@@ -138,15 +150,14 @@ class PlannerTnlp : public Ipopt::TNLP {
   bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
                   Number* values) override {
     if (!values) {  // the structural pattern
-      const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
-      for (size_t e = 0; e < st.size(); ++e) {
-        iRow[e] = st[e].first;
-        jCol[e] = st[e].second;
+      for (size_t e = 0; e < structure_.size(); ++e) {
+        iRow[e] = structure_[e].first;
+        jCol[e] = structure_[e].second;
       }
       return true;
     }
     return guarded([&] {
-      if (!nlp_.jacobian_values(x, values)) return false;
+      if (!jacobian(x, values)) return false;
       if (settings_.dense_hessian) {
         jac_at_.assign(x, x + n);
         jac_.assign(values, values + nele);
@@ -175,8 +186,8 @@ class PlannerTnlp : public Ipopt::TNLP {
         grad_at_ = at;
       }
       if (jac_at_ != at) {
-        std::vector<double> jac(nlp_.jacobian_structure().size());
-        if (!nlp_.jacobian_values(x, jac.data())) return false;
+        std::vector<double> jac(structure_.size());
+        if (!jacobian(x, jac.data())) return false;
         jac_ = std::move(jac);
         jac_at_ = at;
       }
@@ -239,10 +250,41 @@ class PlannerTnlp : public Ipopt::TNLP {
                                           const Number* lambda) const {
     std::vector<double> out(grad.size());
     for (size_t i = 0; i < grad.size(); ++i) out[i] = obj_factor * grad[i];
-    const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
-    for (size_t e = 0; e < st.size(); ++e)
-      out[static_cast<size_t>(st[e].second)] += jac[e] * lambda[st[e].first];
+    for (size_t e = 0; e < structure_.size(); ++e)
+      out[static_cast<size_t>(structure_[e].second)] += jac[e] * lambda[structure_[e].first];
     return out;
+  }
+
+  // Ipopt's rows: the program's, with each row of a negated pair (SolverNlp::negated_rows) left
+  // out and its bounds moved onto its partner. Ipopt gives a two-sided row one multiplier and one
+  // slack row in its KKT system instead of two; the program, the stall rule's checks and the
+  // certificate still see every row.
+  void map_rows() {
+    const std::vector<int> negated = nlp_.negated_rows();
+    std::vector<int> ipopt_row(g_lo_.size(), -1);
+    std::vector<int> partner(g_lo_.size(), -1);
+    for (size_t r = 0; r < negated.size(); ++r)
+      if (negated[r] >= 0) partner[static_cast<size_t>(negated[r])] = static_cast<int>(r);
+    for (size_t r = 0; r < g_lo_.size(); ++r) {
+      if (!negated.empty() && negated[r] >= 0) continue;
+      ipopt_row[r] = static_cast<int>(rows_.size());
+      rows_.push_back({static_cast<int>(r), partner[r]});
+    }
+    const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
+    for (size_t e = 0; e < st.size(); ++e) {
+      const int row = ipopt_row[static_cast<size_t>(st[e].first)];
+      if (row < 0) continue;
+      entries_.push_back(e);
+      structure_.emplace_back(row, st[e].second);
+    }
+  }
+
+  // The Jacobian's values on Ipopt's rows.
+  bool jacobian(const Number* x, Number* values) {
+    all_jac_.resize(nlp_.jacobian_structure().size());
+    if (!nlp_.jacobian_values(x, all_jac_.data())) return false;
+    for (size_t e = 0; e < entries_.size(); ++e) values[e] = all_jac_[entries_[e]];
+    return true;
   }
 
   enum class Rows { Met, InequalitiesBroken, Unusable };
@@ -319,6 +361,14 @@ class PlannerTnlp : public Ipopt::TNLP {
   const DenseBfgs* initial_hessian_;
   SolveOutcome& out_;
   std::vector<double> g_lo_, g_hi_, x_lo_, x_hi_;
+  struct IpoptRow {
+    int row;      // the program's row
+    int negated;  // the program's row that is its negation, whose bounds it carries, or -1
+  };
+  std::vector<IpoptRow> rows_;
+  std::vector<std::pair<int, int>> structure_;  // on Ipopt's rows
+  std::vector<size_t> entries_;                 // per entry of structure_: the program's entry
+  std::vector<double> all_g_, all_jac_;         // every row's values, and the Jacobian's
   std::vector<double> best_x_;
   bool best_slowed_ = false;  // best_x_ is a slowed point
   double best_cost_ = std::numeric_limits<double>::infinity();
@@ -401,6 +451,12 @@ std::vector<std::pair<std::string, std::string>> ipopt_options(const IpoptSettin
       {"acceptable_constr_viol_tol", num(s.constr_viol_tol)},
       {"max_iter", std::to_string(s.max_iterations)},
       {"mu_strategy", "adaptive"},
+      // The KKT systems are factorised by kkt_factor.hpp through Ipopt's MA27 interface
+      // (ma27_interface.hpp), not by HSL's MA27 nor by MUMPS: a tenth of the time on these
+      // programs of few variables and many rows, and the same rounding on every machine
+      // (docs/PERFORMANCE.md). "linear_solver=mumps" (an --ipopt option) selects MUMPS again.
+      {"linear_solver", "ma27"},
+      {"linear_system_scaling", "none"},
       {"nlp_scaling_method", "gradient-based"},
       {"bound_relax_factor", "0"},
       {"mumps_pivot_order", std::to_string(s.mumps_pivot_order)},
@@ -444,6 +500,13 @@ nlohmann::ordered_json ipopt_options_json(const IpoptSettings& settings) {
   return j;
 }
 
+std::string kkt_solver_name(const IpoptSettings& settings) {
+  std::string solver;
+  for (const auto& [name, value] : ipopt_options(settings))
+    if (name == "linear_solver") solver = value;  // the last one given is Ipopt's
+  return solver == "ma27" ? "safemotion kkt_factor, through Ipopt's MA27 interface" : solver;
+}
+
 namespace {
 
 /// Sets NAME to VALUE by the option's registered type; false when Ipopt has no such option or
@@ -467,6 +530,7 @@ bool set_option(Ipopt::IpoptApplication& app, const std::string& name, const std
 SolveOutcome solve_once(SolverNlp& nlp, const std::vector<double>& x0,
                         const IpoptSettings& settings, const DenseBfgs* initial_hessian) {
   std::lock_guard<std::mutex> lock(solver_mutex());
+  install_kkt_factor();
   SolveOutcome out;
   Ipopt::SmartPtr<PlannerTnlp> tnlp = new PlannerTnlp(nlp, x0, settings, initial_hessian, out);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();

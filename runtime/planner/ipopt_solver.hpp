@@ -110,6 +110,9 @@ std::string ipopt_version();
 std::vector<std::pair<std::string, std::string>> ipopt_options(const IpoptSettings& settings);
 /// The same as a JSON object (numbers where the value is one), for the solver block.
 nlohmann::ordered_json ipopt_options_json(const IpoptSettings& settings);
+/// What factorises the KKT systems under SETTINGS: kkt_factor.hpp (Ipopt's option says "ma27",
+/// whose interface it serves) or the solver an --ipopt option chose instead.
+std::string kkt_solver_name(const IpoptSettings& settings);
 
 /// Solves NLP from X0. Never throws for solver failures (they are in the status).
 /// INITIAL_HESSIAN (dense_hessian; its size must be the number of variables): the first start's

@@ -72,6 +72,22 @@ bool JoinedNlp::slowed(const double* y, double factor, std::vector<double>& out)
   return true;
 }
 
+std::vector<int> JoinedNlp::negated_rows() const {
+  std::vector<int> out(lo_.size(), -1);
+  bool any = false;
+  for (size_t p = 0; p < parts_.size(); ++p) {
+    const std::vector<int> part = parts_[p].nlp->negated_rows();
+    const int first = first_row(p);
+    for (size_t r = 0; r < part.size(); ++r) {
+      if (part[r] < first || static_cast<int>(r) < first) continue;  // not a kept row
+      out[static_cast<size_t>(offsets_[p] + static_cast<int>(r) - first)] =
+          offsets_[p] + part[r] - first;
+      any = true;
+    }
+  }
+  return any ? out : std::vector<int>{};
+}
+
 std::vector<double> JoinedNlp::part_variables(size_t p, const double* y) const {
   const JoinedPart& part = parts_[p];
   std::vector<double> x(part.index.size());

@@ -38,6 +38,8 @@ class JoinedNlp : public SolverNlp {
   /// Every part slowed by FACTOR; false when a joined variable is a duration of one part and
   /// not of another (the parts would not agree on its slowed value).
   bool slowed(const double* y, double factor, std::vector<double>& out) const override;
+  /// Every part's negated pairs, on the joined rows.
+  std::vector<int> negated_rows() const override;
 
   /// Part P's variables at Y.
   std::vector<double> part_variables(size_t p, const double* y) const;

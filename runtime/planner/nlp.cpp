@@ -19,6 +19,16 @@ bool all_finite(const std::vector<double>& v) {
   return true;
 }
 
+// A + B == 0 term by term, so that A's value is exactly -B's (negation is exact in every
+// rounding step of evaluate_affine) and so is its gradient.
+bool negated(const Affine& a, const Affine& b) {
+  if (a.terms.size() != b.terms.size() || a.offset != -b.offset) return false;
+  for (size_t t = 0; t < a.terms.size(); ++t)
+    if (a.terms[t].first != b.terms[t].first || a.terms[t].second != -b.terms[t].second)
+      return false;
+  return true;
+}
+
 }  // namespace
 
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
@@ -93,6 +103,7 @@ PlannerNlp::PlannerNlp(const KernelSet& kernels, NlpSpec spec)
   if (spec_.cost == CostKind::Energy)
     gauss_legendre(spec_.quadrature_points, gl_nodes_, gl_weights_);
   build_structure();
+  find_negated_rows();
   in_.resize(static_cast<size_t>(kernels_.inputs()));
   jac_kernel_.resize(static_cast<size_t>(kernels_.inputs() * kernels_.outputs()));
   out_grad_.resize(static_cast<size_t>(kernels_.outputs()));
@@ -142,13 +153,41 @@ void PlannerNlp::build_structure() {
   }
 }
 
+void PlannerNlp::find_negated_rows() {
+  std::vector<int> out(static_cast<size_t>(num_constraints()), -1);
+  bool any = false;
+  // Rows FIRST .. FIRST + COUNT - 1 at one instant: each pairs with the first earlier row of
+  // them that negates it and is not paired yet.
+  auto pair_within = [&](size_t first, size_t count) {
+    std::vector<bool> taken(count, false);
+    for (size_t r = 1; r < count; ++r)
+      for (size_t q = 0; q < r; ++q) {
+        const Constraint &a = spec_.constraints[static_cast<size_t>(rows_[first + r].constraint)],
+                         &b = spec_.constraints[static_cast<size_t>(rows_[first + q].constraint)];
+        if (taken[q] || taken[r] || !negated(a.g, b.g)) continue;
+        taken[q] = taken[r] = true;
+        out[static_cast<size_t>(num_equalities()) + first + r] =
+            num_equalities() + static_cast<int>(first + q);
+        any = true;
+      }
+  };
+  if (spec_.discretisation.method == MethodKind::Classical)
+    for (size_t r = 0; r < grouped_rows_; r += gs_.size()) pair_within(r, gs_.size());
+  // Instant rows at the same s are consecutive when their constraints are; pair each run.
+  for (size_t r = grouped_rows_; r < rows_.size();) {
+    size_t end = r + 1;
+    while (end < rows_.size() && rows_[end].s0 == rows_[r].s0) ++end;
+    pair_within(r, end - r);
+    r = end;
+  }
+  if (any) negated_ = std::move(out);
+}
+
 bool PlannerNlp::jacobian_values(const double* x, double* values) {
-  if (!evaluate(x)) return false;
-  std::vector<double> dense(static_cast<size_t>(num_constraints() * num_variables()));
-  if (!jacobian(x, dense.data())) return false;
+  if (!dense_jacobian(x)) return false;
   const size_t nv = static_cast<size_t>(num_variables());
   for (size_t e = 0; e < structure_.size(); ++e)
-    values[e] = dense[static_cast<size_t>(structure_[e].first) * nv + structure_[e].second];
+    values[e] = eval_.jac[static_cast<size_t>(structure_[e].first) * nv + structure_[e].second];
   return true;
 }
 
@@ -339,6 +378,12 @@ bool PlannerNlp::constraints(const double* x, double* g) {
 }
 
 bool PlannerNlp::jacobian(const double* x, double* jac) {
+  if (!dense_jacobian(x)) return false;
+  std::copy(eval_.jac.begin(), eval_.jac.end(), jac);
+  return true;
+}
+
+bool PlannerNlp::dense_jacobian(const double* x) {
   if (!evaluate(x)) return false;
   const int nv = num_variables(), ne = num_equalities();
   if (!eval_.jacobian_ok) {
@@ -369,9 +414,7 @@ bool PlannerNlp::jacobian(const double* x, double* jac) {
     }
     eval_.jacobian_ok = all_finite(eval_.jac);
   }
-  if (!eval_.jacobian_ok) return false;
-  std::copy(eval_.jac.begin(), eval_.jac.end(), jac);
-  return true;
+  return eval_.jacobian_ok;
 }
 
 bool PlannerNlp::cost(const double* x, double& value, double* gradient) {

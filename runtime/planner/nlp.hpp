@@ -119,6 +119,11 @@ class PlannerNlp : public SolverNlp {
   bool jacobian_values(const double* x, double* values) override;
   /// X with T multiplied by FACTOR.
   bool slowed(const double* x, double factor, std::vector<double>& out) const override;
+  /// Rows at one instant (a classical grid point's group, or instant constraints at the same s)
+  /// whose functions are each other's negation term by term: value and gradient are then
+  /// negated exactly. None between the safe method's interval rows (an upper bound of -g is not
+  /// the negated upper bound of g).
+  std::vector<int> negated_rows() const override { return negated_; }
 
   /// Where each inequality row's gradient is taken at x (the grid point, or the middle of the
   /// worst sub-interval), after constraints(x).
@@ -137,12 +142,14 @@ class PlannerNlp : public SolverNlp {
     std::vector<double> dsignals;
   };
   void point(const Trajectory& t, double s, bool gradients, Point& out);
-  bool evaluate(const double* x);  // constraint values, cached by x
+  bool evaluate(const double* x);        // constraint values, cached by x
+  bool dense_jacobian(const double* x);  // eval_.jac at x, cached with the values
   /// For each constraint, the sampled point of [s0, s1] (sub-interval ends and middles) where g
   /// is largest: where the gradient of row group R is taken.
   void sampled_maxima(const Trajectory& t, double s0, double s1, int splits, size_t r, Point& p);
   double equality_value(const PoseEquality& eq, const Point& p, double* grad_out) const;
   void build_structure();
+  void find_negated_rows();
 
   const KernelSet& kernels_;
   NlpSpec spec_;
@@ -152,7 +159,8 @@ class PlannerNlp : public SolverNlp {
   std::vector<size_t> whole_;  // the whole-motion constraints (spec order), one per row of a group
   std::vector<Affine> gs_;     // their functions
   std::vector<InequalityRow> rows_;
-  size_t grouped_rows_ = 0;  // rows_ before the instant ones
+  size_t grouped_rows_ = 0;   // rows_ before the instant ones
+  std::vector<int> negated_;  // negated_rows()
   std::vector<std::pair<int, int>> structure_;
   std::vector<double> gl_nodes_, gl_weights_;
   NlpCounters counters_;

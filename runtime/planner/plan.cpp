@@ -79,6 +79,7 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
             {"end_equalities_implied", r.boundary.end_implied},
             {"boundary_notes", r.boundary.notes},
             {"inequalities", nlp.num_inequalities()},
+            {"linear_solver", kkt_solver_name(settings)},
             {"options", ipopt_options_json(settings)},
             {"stall_rule",
              {{"iterations", settings.stall_iterations},

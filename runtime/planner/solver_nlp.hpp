@@ -32,6 +32,11 @@ class SolverNlp {
     (void)x, (void)factor, (void)out;
     return false;
   }
+  /// Per row, an earlier row whose value and gradient are exactly this one's negated at every x
+  /// (g and -g at one instant: a limit's upper and lower side), or -1; empty when there is none.
+  /// The Ipopt adapter hands such a pair over as one row with both bounds, which halves the
+  /// rows of the KKT system it factorises at every iteration (docs/PERFORMANCE.md).
+  virtual std::vector<int> negated_rows() const { return {}; }
 };
 
 }  // namespace safemotion::planner

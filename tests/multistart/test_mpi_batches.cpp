@@ -149,7 +149,9 @@ TEST(MpiBatches, AnInterruptedOrBrokenJobKeepsItsRowsAndResumes) {
   const TempDir dir;
   const std::string csv = dir.path + "/runs.csv";
   const std::string out = dir.path + "/out", err = dir.path + "/err";
-  const int runs = 10;
+  // Enough runs that the batch is still going when the interrupt comes: a classical run of the
+  // sagittal step takes about 0.07 s.
+  const int runs = 40;
   const std::vector<std::string> args = under_mpirun(3, classical_batch(csv, runs, {"--mpi"}));
 
   // Ctrl-C to mpirun, which stops every rank. Rank 0 then says how far it got, but that line
@@ -182,7 +184,8 @@ TEST(MpiBatches, AnInterruptedOrBrokenJobKeepsItsRowsAndResumes) {
   // The same command again runs only the seeds not in the file (rank 1's among them).
   pid = start_program(MPIEXEC_BINARY, args, out, err);
   ASSERT_EQ(wait_for(pid), 0) << file_text(err);
-  EXPECT_NE(file_text(err).find(std::to_string(kept_after_kill) + " of the 10 runs are in"),
+  EXPECT_NE(file_text(err).find(std::to_string(kept_after_kill) + " of the " +
+                                std::to_string(runs) + " runs are in"),
             std::string::npos)
       << file_text(err);
   const std::map<std::uint64_t, RunRecord> all = by_seed(csv);

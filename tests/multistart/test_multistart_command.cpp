@@ -131,8 +131,10 @@ TEST(MultistartCommand, AnInterruptedBatchKeepsItsRunsAndResumes) {
   const TempDir dir;
   const std::string csv = dir.path + "/runs.csv";
   const std::string out = dir.path + "/out", err = dir.path + "/err";
-  const int runs = 10;
-  const std::vector<std::string> classical = {"--method", "classical"};  // ~0.5 s a run
+  // Enough runs that the batch is still going when the interrupt comes: a classical run of the
+  // sagittal step takes about 0.07 s.
+  const int runs = 30;
+  const std::vector<std::string> classical = {"--method", "classical"};
 
   // Ctrl-C after the first run, to the parent and its workers: exit 130, what finished is kept,
   // no worker left.
@@ -161,7 +163,8 @@ TEST(MultistartCommand, AnInterruptedBatchKeepsItsRunsAndResumes) {
   // The rerun does only the missing seeds.
   const Outcome resumed = safeplan(dir, batch(csv, runs, classical));
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find(std::to_string(kept_after_kill) + " of the 10 runs are in"),
+  EXPECT_NE(resumed.err.find(std::to_string(kept_after_kill) + " of the " + std::to_string(runs) +
+                             " runs are in"),
             std::string::npos)
       << resumed.err;
   const std::string final_text = file_text(csv);

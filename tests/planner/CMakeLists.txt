@@ -11,9 +11,13 @@ add_executable(test_planner
   test_joined_nlp.cpp
   test_walk_turn.cpp
   test_stall_rule.cpp
+  test_kkt_factor.cpp
 )
+# LAPACK's dsyev is test_kkt_factor's oracle for the inertia (the factorisation itself uses none).
+find_package(LAPACK REQUIRED)
 target_include_directories(test_planner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_planner PRIVATE safemotion_planner safemotion_shipped GTest::gtest_main)
+target_link_libraries(test_planner PRIVATE safemotion_planner safemotion_shipped GTest::gtest_main
+                                           LAPACK::LAPACK)
 target_compile_definitions(test_planner PRIVATE SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_planner TEST_PREFIX "planner." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS planner)

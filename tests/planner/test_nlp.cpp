@@ -385,6 +385,54 @@ std::vector<std::vector<double>> equality_rows(PlannerNlp& nlp, const std::vecto
   return rows;
 }
 
+// A limit's two sides at one instant (q_max and q_min at a grid point) are negated rows: the
+// Ipopt adapter hands each pair over as one two-sided row, which needs the value and the
+// gradient negated exactly at every X. The safe method's interval rows have none.
+TEST(Nlp, NegatedRowsAreExactlyNegatedAndOnlyAtOneInstant) {
+  auto b = build(step_problem(MethodKind::Classical, CostKind::Time));
+  PlannerNlp& nlp = *b->nlp;
+  const std::vector<int> negated = nlp.negated_rows();
+  ASSERT_EQ(negated.size(), static_cast<size_t>(nlp.num_constraints()));
+  const std::vector<double> x = random_x(*b, 5);
+  std::vector<double> g(negated.size()), jac(nlp.jacobian_structure().size());
+  ASSERT_TRUE(nlp.constraints(x.data(), g.data()));
+  ASSERT_TRUE(nlp.jacobian_values(x.data(), jac.data()));
+  std::vector<std::vector<std::pair<int, double>>> rows(negated.size());
+  for (size_t e = 0; e < jac.size(); ++e)
+    rows[static_cast<size_t>(nlp.jacobian_structure()[e].first)].emplace_back(
+        nlp.jacobian_structure()[e].second, jac[e]);
+  const int ne = nlp.num_equalities();
+  int pairs = 0;
+  std::vector<int> partners(negated.size(), 0);
+  for (size_t r = 0; r < negated.size(); ++r) {
+    const int q = negated[r];
+    if (q < 0) continue;
+    ++pairs;
+    ASSERT_LT(q, static_cast<int>(r));
+    ASSERT_GE(q, ne);
+    EXPECT_EQ(++partners[static_cast<size_t>(q)], 1) << "row " << q << " pairs twice";
+    EXPECT_EQ(g[r], -g[static_cast<size_t>(q)]) << "row " << r;
+    const InequalityRow &a = nlp.rows()[r - static_cast<size_t>(ne)],
+                        &c = nlp.rows()[static_cast<size_t>(q - ne)];
+    EXPECT_EQ(a.s0, c.s0);
+    ASSERT_EQ(rows[r].size(), rows[static_cast<size_t>(q)].size());
+    for (size_t k = 0; k < rows[r].size(); ++k) {
+      EXPECT_EQ(rows[r][k].first, rows[static_cast<size_t>(q)][k].first);
+      EXPECT_EQ(rows[r][k].second, -rows[static_cast<size_t>(q)][k].second) << "row " << r;
+    }
+    std::string upper = b->constraints[static_cast<size_t>(c.constraint)].name;
+    const std::string lower = b->constraints[static_cast<size_t>(a.constraint)].name;
+    ASSERT_NE(upper.find("_max"), std::string::npos) << upper;
+    EXPECT_EQ(upper.replace(upper.find("_max"), 4, "_min"), lower);
+  }
+  // Position, velocity and torque limits of every joint at every grid point.
+  const int joints = b->mk.kernels->joints;
+  EXPECT_EQ(pairs, 3 * joints * b->problem.discretisation.grid);
+
+  auto safe = build(step_problem(MethodKind::Safe, CostKind::Time));
+  for (const int q : safe->nlp->negated_rows()) EXPECT_LT(q, 0);
+}
+
 TEST(Nlp, EqualityJacobianHasFullRowRank) {
   auto b = build(step_problem(MethodKind::Classical, CostKind::Time));
   ASSERT_TRUE(b->boundary.end_implied);

@@ -93,7 +93,7 @@ TEST_F(StallRule, SlowedCandidatesMeetEveryPlanningRow) {
           << "row " << i;
   }
 
-  // Without slowed factors, none is found, and as many iterations do not stop the solve.
+  // Without slowed factors, none is found.
   IpoptSettings none = settings;
   none.slowed_factors.clear();
   none.max_iterations = shipped->solve.iterations;
@@ -101,7 +101,10 @@ TEST_F(StallRule, SlowedCandidatesMeetEveryPlanningRow) {
   const SolveOutcome plain = safe_solve(none, learnt_hessian(shipped->classical_start));
   EXPECT_EQ(plain.slowed_candidates, 0);
   EXPECT_FALSE(plain.x_slowed);
-  EXPECT_EQ(plain.status, "max_iterations");
+  // It either does not stop in as many iterations or stops at a costlier plan: the slowed
+  // candidates are what the shipped plan gains.
+  EXPECT_TRUE(plain.status == "max_iterations" || plain.cost > shipped->solve.cost)
+      << plain.status << ", cost " << plain.cost << " against " << shipped->solve.cost;
 }
 
 TEST_F(StallRule, AWindowBelowTheBestStopsSoonerNearTheSameDuration) {

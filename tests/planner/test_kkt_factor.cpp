@@ -1,0 +1,324 @@
+// The KKT factorisation behind Ipopt's MA27 interface (runtime/planner/kkt_factor.hpp) against
+// independent oracles: LAPACK's symmetric eigenvalue solver (dsyev) for the inertia, the
+// residual of the matrix itself for the solution, and MUMPS (Ipopt's other linear solver) for a
+// whole solve.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "runtime/planner/ipopt_solver.hpp"
+#include "runtime/planner/kkt_factor.hpp"
+#include "runtime/planner/solver_nlp.hpp"
+
+extern "C" void dsyev_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda,
+                       double* w, double* work, const int* lwork, int* info);
+
+namespace safemotion::planner {
+namespace {
+
+// A symmetric matrix as entries (lower triangle) and densely.
+struct Matrix {
+  int n = 0;
+  std::vector<int> row, col;
+  std::vector<double> value;
+  void add(int i, int j, double v) {
+    row.push_back(std::max(i, j));
+    col.push_back(std::min(i, j));
+    value.push_back(v);
+  }
+  SymmetricPattern pattern() const { return {n, row.size(), row.data(), col.data()}; }
+  std::vector<double> dense() const {
+    std::vector<double> a(static_cast<size_t>(n * n), 0.0);
+    for (size_t k = 0; k < row.size(); ++k) {
+      a[static_cast<size_t>(row[k] * n + col[k])] += value[k];
+      if (row[k] != col[k]) a[static_cast<size_t>(col[k] * n + row[k])] += value[k];
+    }
+    return a;
+  }
+};
+
+int lapack_negative_eigenvalues(const Matrix& m) {
+  std::vector<double> a = m.dense(), w(static_cast<size_t>(m.n));
+  const int lwork = 8 * m.n + 64;
+  std::vector<double> work(static_cast<size_t>(lwork));
+  int info = 0;
+  dsyev_("N", "L", &m.n, a.data(), &m.n, w.data(), work.data(), &lwork, &info);
+  EXPECT_EQ(info, 0);
+  return static_cast<int>(std::count_if(w.begin(), w.end(), [](double x) { return x < 0.0; }));
+}
+
+// Ipopt's augmented system for NX variables, NC equality and ND inequality rows:
+//   [W + Sx   0    Jc^T   Jd^T ]
+//   [ 0       Ss   0      -I   ]
+//   [ Jc      0    -dc    0    ]
+//   [ Jd      -I   0      -dd  ]
+// W a dense positive definite model, Jc and Jd sparse, Ss spread over SIGMA_DECADES decades
+// (active rows have huge Ss, inactive ones tiny), DELTA_C on the equality block.
+Matrix kkt(std::mt19937& rng, int nx, int nc, int nd, double sigma_decades, double delta_c) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Matrix m;
+  m.n = nx + nd + nc + nd;
+  const int s0 = nx, c0 = nx + nd, d0 = nx + nd + nc;
+  std::vector<double> g(static_cast<size_t>(nx * nx));
+  for (double& x : g) x = u(rng);
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j <= i; ++j) {
+      double w = 0.0;
+      for (int k = 0; k < nx; ++k)
+        w += g[static_cast<size_t>(i * nx + k)] * g[static_cast<size_t>(j * nx + k)];
+      m.add(i, j, w + (i == j ? 0.5 : 0.0));
+    }
+  auto sparse_row = [&](int r) {
+    for (int j = 0; j < nx; ++j)
+      if (u(rng) > 0.2 || j == r % nx) m.add(r, j, u(rng) * 10.0);
+  };
+  for (int c = 0; c < nc; ++c) {
+    sparse_row(c0 + c);
+    m.add(c0 + c, c0 + c, -delta_c);
+  }
+  for (int d = 0; d < nd; ++d) {
+    const double sigma = std::pow(10.0, sigma_decades * u(rng));
+    m.add(s0 + d, s0 + d, sigma);
+    m.add(d0 + d, s0 + d, -1.0);
+    sparse_row(d0 + d);
+    m.add(d0 + d, d0 + d, 0.0);  // structurally present, as in Ipopt's matrix
+  }
+  return m;
+}
+
+struct Factored {
+  KktFactorInfo info;
+  std::vector<double> reals;
+  std::vector<int> ints;
+};
+
+Factored factorise(const Matrix& m, double pivot_tolerance = 1e-8) {
+  std::vector<int> dense, partner;
+  EXPECT_TRUE(split_kkt(m.pattern(), dense, partner));
+  Factored f;
+  f.reals.resize(1);
+  f.ints.resize(1);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    f.info = factorise_kkt(m.pattern(), m.value.data(), dense, partner, pivot_tolerance,
+                           f.reals.data(), f.reals.size(), f.ints.data(), f.ints.size());
+    if (f.info.status == KktStatus::NeedReals) f.reals.resize(f.info.reals_needed);
+    if (f.info.status == KktStatus::NeedInts) f.ints.resize(f.info.ints_needed);
+    if (f.info.status == KktStatus::Ok || f.info.status == KktStatus::Singular) break;
+  }
+  return f;
+}
+
+// ||A x - b|| / (||A|| ||x|| + ||b||), infinity norms.
+double relative_residual(const Matrix& m, const std::vector<double>& x,
+                         const std::vector<double>& b) {
+  const std::vector<double> a = m.dense();
+  double r = 0.0, na = 0.0, nx = 0.0, nb = 0.0;
+  for (int i = 0; i < m.n; ++i) {
+    double ax = 0.0, row = 0.0;
+    for (int j = 0; j < m.n; ++j) {
+      ax += a[static_cast<size_t>(i * m.n + j)] * x[static_cast<size_t>(j)];
+      row += std::abs(a[static_cast<size_t>(i * m.n + j)]);
+    }
+    r = std::max(r, std::abs(ax - b[static_cast<size_t>(i)]));
+    na = std::max(na, row);
+    nx = std::max(nx, std::abs(x[static_cast<size_t>(i)]));
+    nb = std::max(nb, std::abs(b[static_cast<size_t>(i)]));
+  }
+  return r / (na * nx + nb);
+}
+
+std::vector<double> solve(const Factored& f, int n, std::vector<double> b) {
+  std::vector<double> work(static_cast<size_t>(std::max(1, f.info.dense_size)));
+  solve_kkt(f.reals.data(), f.ints.data(), n, b.data(), work.data());
+  return b;
+}
+
+TEST(BunchKaufman, SolvesIndefiniteMatricesAndCountsTheirNegativeEigenvalues) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n : {1, 2, 3, 7, 20, 60}) {
+    for (int zero_diagonal = 0; zero_diagonal < (n > 1 ? 2 : 1); ++zero_diagonal) {  // 2 x 2 pivots
+      Matrix m;
+      m.n = n;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j <= i; ++j) m.add(i, j, i == j && zero_diagonal ? 0.0 : u(rng));
+      std::vector<double> a = m.dense(), b(static_cast<size_t>(n));
+      for (double& x : b) x = u(rng);
+      std::vector<int> pivot(static_cast<size_t>(n));
+      int negative = -1;
+      ASSERT_TRUE(bunch_kaufman(a.data(), n, pivot.data(), negative)) << "n " << n;
+      EXPECT_EQ(negative, lapack_negative_eigenvalues(m)) << "n " << n;
+      std::vector<double> x = b;
+      bunch_kaufman_solve(a.data(), n, pivot.data(), x.data());
+      EXPECT_LT(relative_residual(m, x, b), 1e-13) << "n " << n;
+      if (zero_diagonal) {
+        EXPECT_TRUE(std::any_of(pivot.begin(), pivot.end(), [](int p) { return p < 0; }));
+      }
+    }
+  }
+}
+
+TEST(BunchKaufman, AZeroColumnIsSingular) {
+  Matrix m;
+  m.n = 3;
+  m.add(0, 0, 2.0);
+  m.add(2, 0, 1.0);
+  m.add(2, 2, 1.0);
+  m.add(1, 1, 0.0);
+  std::vector<double> a = m.dense();
+  std::vector<int> pivot(3);
+  int negative = 0;
+  EXPECT_FALSE(bunch_kaufman(a.data(), 3, pivot.data(), negative));
+}
+
+TEST(KktFactor, TheVariablesAreTheDenseSetAndEveryRowAComponent) {
+  std::mt19937 rng(1);
+  const int nx = 12, nc = 3, nd = 40;
+  const Matrix m = kkt(rng, nx, nc, nd, 2.0, 0.0);
+  std::vector<int> dense, partner;
+  ASSERT_TRUE(split_kkt(m.pattern(), dense, partner));
+  for (int v = 0; v < m.n; ++v) {
+    EXPECT_EQ(dense[static_cast<size_t>(v)], v < nx ? 1 : 0) << "node " << v;
+    const int expected = v < nx || (v >= nx + nd && v < nx + nd + nc)
+                             ? -1
+                             : (v < nx + nd ? v + nd + nc : v - nd - nc);
+    EXPECT_EQ(partner[static_cast<size_t>(v)], expected) << "node " << v;
+  }
+}
+
+TEST(KktFactor, SolvesIpoptsSystemsWithTheirInertia) {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int nx = 4 + trial % 9, nc = trial % 4, nd = 10 + 7 * trial;
+    const double decades = trial % 2 ? 10.0 : 3.0, delta_c = trial % 3 ? 0.0 : 1e-8;
+    const Matrix m = kkt(rng, nx, nc, nd, decades, delta_c);
+    const Factored f = factorise(m);
+    ASSERT_EQ(f.info.status, KktStatus::Ok) << "trial " << trial;
+    EXPECT_EQ(f.info.negative_eigenvalues, lapack_negative_eigenvalues(m)) << "trial " << trial;
+    EXPECT_EQ(f.info.negative_eigenvalues, nc + nd) << "trial " << trial;  // Ipopt's wish
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<double> b(static_cast<size_t>(m.n));
+    for (double& x : b) x = u(rng);
+    EXPECT_LT(relative_residual(m, solve(f, m.n, b), b), 1e-12) << "trial " << trial;
+  }
+}
+
+TEST(KktFactor, BlocksWithTooMuchGrowthJoinTheDenseFactor) {
+  std::mt19937 rng(5);
+  const int nx = 6, nc = 1, nd = 50;
+  const Matrix m = kkt(rng, nx, nc, nd, 12.0, 0.0);  // slack weights from 1e-12 to 1e12
+  const Factored loose = factorise(m, 1e-16), strict = factorise(m, 1e-4);
+  ASSERT_EQ(loose.info.status, KktStatus::Ok);
+  ASSERT_EQ(strict.info.status, KktStatus::Ok);
+  EXPECT_EQ(loose.info.dense_size, nx + nc);  // the equality's zero diagonal: always delayed
+  EXPECT_GT(strict.info.dense_size, nx + nc);
+  for (const Factored* f : {&loose, &strict}) {
+    EXPECT_EQ(f->info.negative_eigenvalues, nc + nd);
+    std::vector<double> b(static_cast<size_t>(m.n), 1.0);
+    EXPECT_LT(relative_residual(m, solve(*f, m.n, b), b), 1e-10);
+  }
+}
+
+TEST(KktFactor, DependentEqualitiesAreSingular) {
+  std::mt19937 rng(9);
+  Matrix m = kkt(rng, 5, 2, 8, 2.0, 0.0);
+  // Make the second equality row (node 5 + 8 + 1) a copy of the first (node 13).
+  const int c0 = 5 + 8;
+  for (size_t k = 0; k < m.row.size(); ++k)
+    if (m.row[k] == c0 + 1 && m.col[k] < 5) m.value[k] = 0.0;
+  const size_t before = m.row.size();
+  for (size_t k = 0; k < before; ++k)
+    if (m.row[k] == c0 && m.col[k] < 5) m.add(c0 + 1, m.col[k], m.value[k]);
+  EXPECT_EQ(factorise(m).info.status, KktStatus::Singular);
+}
+
+TEST(KktFactor, SaysHowMuchSpaceItNeedsAndIndicesOutOfRangeAreRefused) {
+  std::mt19937 rng(11);
+  const Matrix m = kkt(rng, 5, 1, 6, 2.0, 0.0);
+  std::vector<int> dense, partner;
+  ASSERT_TRUE(split_kkt(m.pattern(), dense, partner));
+  std::vector<double> reals(4);
+  std::vector<int> ints(1000);
+  const KktFactorInfo small = factorise_kkt(m.pattern(), m.value.data(), dense, partner, 1e-8,
+                                            reals.data(), reals.size(), ints.data(), ints.size());
+  EXPECT_EQ(small.status, KktStatus::NeedReals);
+  reals.resize(small.reals_needed);
+  EXPECT_EQ(factorise_kkt(m.pattern(), m.value.data(), dense, partner, 1e-8, reals.data(),
+                          reals.size(), ints.data(), 2)
+                .status,
+            KktStatus::NeedInts);
+  EXPECT_EQ(factorise_kkt(m.pattern(), m.value.data(), dense, partner, 1e-8, reals.data(),
+                          reals.size(), ints.data(), ints.size())
+                .status,
+            KktStatus::Ok);
+
+  Matrix bad = m;
+  bad.row.back() = m.n;
+  EXPECT_FALSE(split_kkt(bad.pattern(), dense, partner));
+}
+
+// Hock and Schittkowski's problem 71 (Ipopt's own example): 4 variables in [1, 5], x1 x2 x3 x4
+// >= 25, sum of squares = 40, minimise x1 x4 (x1 + x2 + x3) + x3.
+class Hs071 : public SolverNlp {
+ public:
+  int num_variables() const override { return 4; }
+  int num_constraints() const override { return 2; }
+  void variable_bounds(std::vector<double>& lo, std::vector<double>& hi) const override {
+    lo.assign(4, 1.0);
+    hi.assign(4, 5.0);
+  }
+  void constraint_bounds(std::vector<double>& lo, std::vector<double>& hi) const override {
+    lo = {25.0, 40.0};
+    hi = {std::numeric_limits<double>::infinity(), 40.0};
+  }
+  bool cost(const double* x, double& value, double* gradient) override {
+    value = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
+    if (gradient) {
+      gradient[0] = x[3] * (2 * x[0] + x[1] + x[2]);
+      gradient[1] = x[0] * x[3];
+      gradient[2] = x[0] * x[3] + 1;
+      gradient[3] = x[0] * (x[0] + x[1] + x[2]);
+    }
+    return true;
+  }
+  bool constraints(const double* x, double* g) override {
+    g[0] = x[0] * x[1] * x[2] * x[3];
+    g[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
+    return true;
+  }
+  const std::vector<std::pair<int, int>>& jacobian_structure() const override { return structure_; }
+  bool jacobian_values(const double* x, double* v) override {
+    v[0] = x[1] * x[2] * x[3], v[1] = x[0] * x[2] * x[3], v[2] = x[0] * x[1] * x[3];
+    v[3] = x[0] * x[1] * x[2];
+    for (int i = 0; i < 4; ++i) v[4 + i] = 2 * x[i];
+    return true;
+  }
+
+ private:
+  std::vector<std::pair<int, int>> structure_ = {{0, 0}, {0, 1}, {0, 2}, {0, 3},
+                                                 {1, 0}, {1, 1}, {1, 2}, {1, 3}};
+};
+
+TEST(KktFactor, IpoptSolvesWithItAsWithMumps) {
+  IpoptSettings settings;
+  settings.tol = 1e-10;
+  Hs071 a, b;
+  const SolveOutcome ours = solve_with_ipopt(a, {1.0, 5.0, 5.0, 1.0}, settings);
+  settings.extra_options = {"linear_solver=mumps"};
+  const SolveOutcome mumps = solve_with_ipopt(b, {1.0, 5.0, 5.0, 1.0}, settings);
+  ASSERT_TRUE(ours.converged) << ours.status;
+  ASSERT_TRUE(mumps.converged) << mumps.status;
+  const std::vector<double> known = {1.0, 4.74299963, 3.82114998, 1.37940829};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(ours.x[i], known[i], 1e-6) << i;
+    EXPECT_NEAR(ours.x[i], mumps.x[i], 1e-8) << i;
+  }
+  EXPECT_NEAR(ours.cost, 17.0140173, 1e-6);
+}
+
+}  // namespace
+}  // namespace safemotion::planner
