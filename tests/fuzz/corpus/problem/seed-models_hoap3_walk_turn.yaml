@@ -5,7 +5,7 @@ model:
 
 walk:
   steps: 4
-  turn: 0.02
+  turn: 0.1      # 5.7 degrees a step, 23 degrees over the walk
 
 trajectory:
   degree: 3
