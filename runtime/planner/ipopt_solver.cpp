@@ -3,6 +3,7 @@
 #include <coin/IpoptConfig.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <coin/IpIpoptApplication.hpp>
@@ -18,6 +19,7 @@
 #include <optional>
 #include <sstream>
 
+#include "frontend/errors.hpp"
 #include "runtime/planner/dense_bfgs.hpp"
 #include "runtime/planner/ma27_interface.hpp"
 
@@ -259,16 +261,32 @@ class PlannerTnlp : public Ipopt::TNLP {
   // out and its bounds moved onto its partner. Ipopt gives a two-sided row one multiplier and one
   // slack row in its KKT system instead of two; the program, the stall rule's checks and the
   // certificate still see every row.
+  // A pair whose bounds would cross (a margin wider than a small range, limits that contradict)
+  // stays two rows: Ipopt refuses a row with lower > upper, and the program is then infeasible
+  // in the usual way. A pair whose bounds would meet stays two rows too (it is no equality).
   void map_rows() {
     const std::vector<int> negated = nlp_.negated_rows();
-    std::vector<int> ipopt_row(g_lo_.size(), -1);
-    std::vector<int> partner(g_lo_.size(), -1);
-    for (size_t r = 0; r < negated.size(); ++r)
-      if (negated[r] >= 0) partner[static_cast<size_t>(negated[r])] = static_cast<int>(r);
-    for (size_t r = 0; r < g_lo_.size(); ++r) {
-      if (!negated.empty() && negated[r] >= 0) continue;
+    const size_t m = g_lo_.size();
+    if (!negated.empty() && negated.size() != m)
+      throw InternalError("negated_rows: " + std::to_string(negated.size()) + " entries for " +
+                          std::to_string(m) + " rows");
+    std::vector<int> ipopt_row(m, -1), partner(m, -1);
+    std::vector<bool> merged(m, false);
+    for (size_t r = 0; r < negated.size(); ++r) {
+      const int q = negated[r];
+      if (q < 0) continue;
+      const size_t u = static_cast<size_t>(q);
+      if (u >= r || negated[u] >= 0 || partner[u] >= 0)
+        throw InternalError("negated_rows: row " + std::to_string(r) + " pairs with row " +
+                            std::to_string(q) + ", not an earlier unpaired row");
+      partner[u] = static_cast<int>(r);
+      if (std::max(g_lo_[u], -g_hi_[r]) < std::min(g_hi_[u], -g_lo_[r])) merged[r] = true;
+    }
+    for (size_t r = 0; r < m; ++r) {
+      if (merged[r]) continue;
+      const int p = partner[r];
       ipopt_row[r] = static_cast<int>(rows_.size());
-      rows_.push_back({static_cast<int>(r), partner[r]});
+      rows_.push_back({static_cast<int>(r), p >= 0 && merged[static_cast<size_t>(p)] ? p : -1});
     }
     const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
     for (size_t e = 0; e < st.size(); ++e) {
@@ -504,7 +522,9 @@ std::string kkt_solver_name(const IpoptSettings& settings) {
   std::string solver;
   for (const auto& [name, value] : ipopt_options(settings))
     if (name == "linear_solver") solver = value;  // the last one given is Ipopt's
-  return solver == "ma27" ? "safemotion kkt_factor, through Ipopt's MA27 interface" : solver;
+  std::string lower = solver;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower == "ma27" ? "safemotion kkt_factor, through Ipopt's MA27 interface" : solver;
 }
 
 namespace {

@@ -204,6 +204,7 @@ KktFactorInfo factorise_kkt(const SymmetricPattern& p, const double* values,
         node = to_dense[i].first, b0 = to_dense[i++].second, b1 = to_dense[j++].second;
       }
       const double l0 = b0 * inv[0] + b1 * inv[1], l1 = b0 * inv[1] + b1 * inv[2];
+      if (!std::isfinite(l0) || !std::isfinite(l1)) ok = false;  // max ignores a NaN
       growth = std::max({growth, std::abs(l0), std::abs(l1)});
       l_node.push_back(node);
       l_value.insert(l_value.end(), {l0, l1});
@@ -263,23 +264,24 @@ KktFactorInfo factorise_kkt(const SymmetricPattern& p, const double* values,
 
   KktFactorInfo info;
   info.dense_size = static_cast<int>(nd);
-  std::vector<int>& pivot = ws.pivot;
-  pivot.resize(nd);
-  int dense_negative = 0;
-  const bool regular = bunch_kaufman(c.data(), static_cast<int>(nd), pivot.data(), dense_negative);
-  info.negative_eigenvalues = block_negative + dense_negative;
   info.reals_needed = nd * nd + 3 * blocks.size() + 2 * l_node.size();
   info.ints_needed = kHeader + 2 * nd + 4 * blocks.size() + l_node.size();
-  if (!regular) {
-    info.status = KktStatus::Singular;
-    return info;
-  }
+  // Before the dense factorisation: Ipopt calls again with more space, and factorises again.
   if (info.reals_needed > nreals) {
     info.status = KktStatus::NeedReals;
     return info;
   }
   if (info.ints_needed > nints) {
     info.status = KktStatus::NeedInts;
+    return info;
+  }
+  std::vector<int>& pivot = ws.pivot;
+  pivot.resize(nd);
+  int dense_negative = 0;
+  const bool regular = bunch_kaufman(c.data(), static_cast<int>(nd), pivot.data(), dense_negative);
+  info.negative_eigenvalues = block_negative + dense_negative;
+  if (!regular) {
+    info.status = KktStatus::Singular;
     return info;
   }
   // Reals: D's factor, each block's P^-1, L's values. Ints: the header, D's nodes, its pivots,
@@ -353,9 +355,12 @@ bool bunch_kaufman(double* a, int n, int* pivot, int& negative) {
     int kstep = 1, kp = k, imax = k;
     const double absakk = std::abs(at(k, k));
     double colmax = 0.0;
-    for (int i = k + 1; i < n; ++i)
+    bool finite = std::isfinite(absakk);
+    for (int i = k + 1; i < n; ++i) {
+      finite = finite && std::isfinite(at(i, k));
       if (std::abs(at(i, k)) > colmax) colmax = std::abs(at(i, k)), imax = i;
-    if (!(std::max(absakk, colmax) > 0.0)) {  // a zero column (or NaN): singular
+    }
+    if (!finite || !(std::max(absakk, colmax) > 0.0)) {  // a zero column, or not finite
       regular = false;
       pivot[k] = k;
       ++k;

@@ -19,6 +19,10 @@
 // the blocks' plus the dense factor's, by Sylvester's law. Nothing here calls a BLAS, so a
 // factorisation rounds the same way on every machine.
 //
+// Not a general sparse solver: a component with no neighbour in D is accepted however badly its
+// block is conditioned, and a 2 x 2 block's determinant a c - b^2 may cancel. Ipopt's blocks
+// have a = Sigma_s > 0 and c = -delta <= 0, so both terms have one sign there.
+//
 // The factor lives in two flat arrays the caller owns (Ipopt's MA27 workspaces A and IW,
 // ma27_interface.cpp), so a factorisation keeps no state of its own.
 #pragma once

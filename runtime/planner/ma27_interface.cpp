@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <type_traits>
 #include <vector>
 
 #include "runtime/planner/kkt_factor.hpp"
@@ -77,8 +78,9 @@ extern "C" void kkt_ma27bd(ipfint* n, ipfint* nz, const ipfint* irn, const ipfin
       info[14] = f.negative_eigenvalues;
       return;
     case KktStatus::Singular:
-      info[0] = 3;  // rank deficient: Ipopt perturbs the matrix and factorises again
-      info[1] = *n - 1;
+      // MA27's "singular" (-5), which Ipopt 3.11 takes as such whatever ma27_ignore_singularity
+      // says: with 3 (rank deficient) it may call the solve, and no factor was written.
+      info[0] = -5;
       return;
     case KktStatus::NeedReals:
       info[0] = -4;
@@ -97,6 +99,10 @@ extern "C" void kkt_ma27cd(ipfint* n, double* a, ipfint*, ipfint* iw, ipfint*, d
 }
 
 }  // namespace
+
+static_assert(std::is_same_v<ipfint, int>, "Ma27Routines declares MA27's integers as int");
+
+Ma27Routines ma27_routines() { return {kkt_ma27id, kkt_ma27ad, kkt_ma27bd, kkt_ma27cd}; }
 
 void install_kkt_factor() {
   static std::once_flag once;

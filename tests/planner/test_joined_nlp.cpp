@@ -165,6 +165,34 @@ TEST(JoinedNlp, SignedSelectionMatchesFiniteDifferences) {
   }
 }
 
+// Every part's negated pairs, on the joined rows: part b's after part a's rows, without b's
+// equalities; each pair's joined values exactly negated.
+TEST(JoinedNlp, NegatedRowsAreThePartsOnTheJoinedRows) {
+  Step s, t;
+  PlannerNlp &a = *s.nlp, &b = *t.nlp;
+  const int n = a.num_variables();
+  JoinedNlp joined(n,
+                   {{&a, identity(n), std::vector<double>(static_cast<size_t>(n), 1.0), 1.0, true},
+                    reversed(b)});
+  const std::vector<int> na = a.negated_rows(), nb = b.negated_rows(), nj = joined.negated_rows();
+  ASSERT_FALSE(na.empty());
+  ASSERT_EQ(nj.size(), static_cast<size_t>(joined.num_constraints()));
+  const int off = joined.row_offset(1), skip = b.num_equalities();
+  for (size_t r = 0; r < na.size(); ++r) EXPECT_EQ(nj[r], na[r]) << "row " << r;
+  for (int r = skip; r < b.num_constraints(); ++r) {
+    const int expected =
+        nb[static_cast<size_t>(r)] < 0 ? -1 : off + nb[static_cast<size_t>(r)] - skip;
+    EXPECT_EQ(nj[static_cast<size_t>(off + r - skip)], expected) << "row " << r;
+  }
+  const std::vector<double> y = point(a, s);
+  std::vector<double> g(nj.size());
+  ASSERT_TRUE(joined.constraints(y.data(), g.data()));
+  for (size_t r = 0; r < nj.size(); ++r)
+    if (nj[r] >= 0) {
+      EXPECT_EQ(g[r], -g[static_cast<size_t>(nj[r])]) << "row " << r;
+    }
+}
+
 TEST(JoinedNlp, RefusesWhatIsNotASignedSelection) {
   Step s;
   PlannerNlp& a = *s.nlp;
