@@ -56,6 +56,14 @@ JoinedPart reversed(PlannerNlp& nlp) {
   return part;
 }
 
+/// A with every variable as it is, then B reversed(), on A's variables.
+JoinedNlp a_then_reversed(PlannerNlp& a, PlannerNlp& b) {
+  const int n = a.num_variables();
+  return JoinedNlp(n,
+                   {{&a, identity(n), std::vector<double>(static_cast<size_t>(n), 1.0), 1.0, true},
+                    reversed(b)});
+}
+
 std::vector<double> point(PlannerNlp& nlp, const Step& s) {
   std::vector<double> x = initial_guess(nlp, s.model, s.problem, 7);
   x[0] = 0.8;
@@ -86,9 +94,7 @@ TEST(JoinedNlp, SignedSelectionMatchesFiniteDifferences) {
   Step s, t;
   PlannerNlp &a = *s.nlp, &b = *t.nlp;
   const int n = a.num_variables();
-  JoinedNlp joined(n,
-                   {{&a, identity(n), std::vector<double>(static_cast<size_t>(n), 1.0), 1.0, true},
-                    reversed(b)});
+  JoinedNlp joined = a_then_reversed(a, b);
   // Part b's rows without its equalities, after part a's.
   ASSERT_EQ(joined.num_constraints(), a.num_constraints() + b.num_inequalities());
   EXPECT_EQ(joined.row_offset(1), a.num_constraints());
@@ -170,10 +176,7 @@ TEST(JoinedNlp, SignedSelectionMatchesFiniteDifferences) {
 TEST(JoinedNlp, NegatedRowsAreThePartsOnTheJoinedRows) {
   Step s, t;
   PlannerNlp &a = *s.nlp, &b = *t.nlp;
-  const int n = a.num_variables();
-  JoinedNlp joined(n,
-                   {{&a, identity(n), std::vector<double>(static_cast<size_t>(n), 1.0), 1.0, true},
-                    reversed(b)});
+  JoinedNlp joined = a_then_reversed(a, b);
   const std::vector<int> na = a.negated_rows(), nb = b.negated_rows(), nj = joined.negated_rows();
   ASSERT_FALSE(na.empty());
   ASSERT_EQ(nj.size(), static_cast<size_t>(joined.num_constraints()));

@@ -267,17 +267,22 @@ TEST(KktFactor, BlocksWithTooMuchGrowthJoinTheDenseFactor) {
   }
 }
 
-TEST(KktFactor, DependentEqualitiesAreSingular) {
-  std::mt19937 rng(9);
+// kkt(rng, 5, 2, 8, ...) with its second equality row (node 5 + 8 + 1) a copy of the first: the
+// matrix is singular.
+Matrix dependent_equalities(std::mt19937& rng) {
   Matrix m = kkt(rng, 5, 2, 8, 2.0, 0.0);
-  // Make the second equality row (node 5 + 8 + 1) a copy of the first (node 13).
   const int c0 = 5 + 8;
   for (size_t k = 0; k < m.row.size(); ++k)
     if (m.row[k] == c0 + 1 && m.col[k] < 5) m.value[k] = 0.0;
   const size_t before = m.row.size();
   for (size_t k = 0; k < before; ++k)
     if (m.row[k] == c0 && m.col[k] < 5) m.add(c0 + 1, m.col[k], m.value[k]);
-  EXPECT_EQ(factorise(m).info.status, KktStatus::Singular);
+  return m;
+}
+
+TEST(KktFactor, DependentEqualitiesAreSingular) {
+  std::mt19937 rng(9);
+  EXPECT_EQ(factorise(dependent_equalities(rng)).info.status, KktStatus::Singular);
 }
 
 TEST(KktFactor, SaysHowMuchSpaceItNeedsAndIndicesOutOfRangeAreRefused) {
@@ -361,14 +366,7 @@ TEST(KktFactor, TheMa27RoutinesFollowIpoptsRetries) {
   EXPECT_LT(relative_residual(m, x, b), 1e-12);
 
   // Dependent equalities: singular, -5.
-  Matrix singular = kkt(rng, 5, 2, 8, 2.0, 0.0);
-  const int c0 = 5 + 8;
-  for (size_t k = 0; k < singular.row.size(); ++k)
-    if (singular.row[k] == c0 + 1 && singular.col[k] < 5) singular.value[k] = 0.0;
-  const size_t before = singular.row.size();
-  for (size_t k = 0; k < before; ++k)
-    if (singular.row[k] == c0 && singular.col[k] < 5)
-      singular.add(c0 + 1, singular.col[k], singular.value[k]);
+  const Matrix singular = dependent_equalities(rng);
   n = singular.n;
   nz = static_cast<int>(singular.row.size());
   irn = singular.row;
