@@ -71,15 +71,8 @@ class PlannerTnlp : public Ipopt::TNLP {
       x_u[i] = to_ipopt(hi[static_cast<size_t>(i)]);
     }
     for (Index i = 0; i < m; ++i) {
-      const size_t r = static_cast<size_t>(rows_[static_cast<size_t>(i)].row);
-      double l = g_lo_[r], u = g_hi_[r];
-      const int neg = rows_[static_cast<size_t>(i)].negated;
-      if (neg >= 0) {  // -g in [lo, hi]: g in [-hi, -lo]
-        l = std::max(l, -g_hi_[static_cast<size_t>(neg)]);
-        u = std::min(u, -g_lo_[static_cast<size_t>(neg)]);
-      }
-      g_l[i] = to_ipopt(l);
-      g_u[i] = to_ipopt(u);
+      g_l[i] = to_ipopt(rows_[static_cast<size_t>(i)].lo);
+      g_u[i] = to_ipopt(rows_[static_cast<size_t>(i)].hi);
     }
     return true;
   }
@@ -270,23 +263,28 @@ class PlannerTnlp : public Ipopt::TNLP {
     if (!negated.empty() && negated.size() != m)
       throw InternalError("negated_rows: " + std::to_string(negated.size()) + " entries for " +
                           std::to_string(m) + " rows");
-    std::vector<int> ipopt_row(m, -1), partner(m, -1);
-    std::vector<bool> merged(m, false);
+    std::vector<int> ipopt_row(m, -1);
+    std::vector<double> lo = g_lo_, hi = g_hi_;  // per row kept: its bounds for Ipopt
+    std::vector<bool> paired(m, false), merged(m, false);
     for (size_t r = 0; r < negated.size(); ++r) {
       const int q = negated[r];
       if (q < 0) continue;
       const size_t u = static_cast<size_t>(q);
-      if (u >= r || negated[u] >= 0 || partner[u] >= 0)
+      if (u >= r || negated[u] >= 0 || paired[u])
         throw InternalError("negated_rows: row " + std::to_string(r) + " pairs with row " +
                             std::to_string(q) + ", not an earlier unpaired row");
-      partner[u] = static_cast<int>(r);
-      if (std::max(g_lo_[u], -g_hi_[r]) < std::min(g_hi_[u], -g_lo_[r])) merged[r] = true;
+      paired[u] = true;
+      // -g in [lo_r, hi_r]: g in [-hi_r, -lo_r].
+      const double l = std::max(g_lo_[u], -g_hi_[r]), h = std::min(g_hi_[u], -g_lo_[r]);
+      if (!(l < h)) continue;
+      merged[r] = true;
+      lo[u] = l;
+      hi[u] = h;
     }
     for (size_t r = 0; r < m; ++r) {
       if (merged[r]) continue;
-      const int p = partner[r];
       ipopt_row[r] = static_cast<int>(rows_.size());
-      rows_.push_back({static_cast<int>(r), p >= 0 && merged[static_cast<size_t>(p)] ? p : -1});
+      rows_.push_back({static_cast<int>(r), lo[r], hi[r]});
     }
     const std::vector<std::pair<int, int>>& st = nlp_.jacobian_structure();
     for (size_t e = 0; e < st.size(); ++e) {
@@ -380,8 +378,8 @@ class PlannerTnlp : public Ipopt::TNLP {
   SolveOutcome& out_;
   std::vector<double> g_lo_, g_hi_, x_lo_, x_hi_;
   struct IpoptRow {
-    int row;      // the program's row
-    int negated;  // the program's row that is its negation, whose bounds it carries, or -1
+    int row;        // the program's row
+    double lo, hi;  // its bounds, with those of a negated row merged into it
   };
   std::vector<IpoptRow> rows_;
   std::vector<std::pair<int, int>> structure_;  // on Ipopt's rows
@@ -470,8 +468,8 @@ std::vector<std::pair<std::string, std::string>> ipopt_options(const IpoptSettin
       {"max_iter", std::to_string(s.max_iterations)},
       {"mu_strategy", "adaptive"},
       // The KKT systems are factorised by kkt_factor.hpp through Ipopt's MA27 interface
-      // (ma27_interface.hpp), not by HSL's MA27 nor by MUMPS: a tenth of the time on these
-      // programs of few variables and many rows, and the same rounding on every machine
+      // (ma27_interface.hpp), not by HSL's MA27 nor by MUMPS: the 12-joint step's classical
+      // start in a seventh of MUMPS's time, and the same rounding on every machine
       // (docs/PERFORMANCE.md). "linear_solver=mumps" (an --ipopt option) selects MUMPS again.
       {"linear_solver", "ma27"},
       {"linear_system_scaling", "none"},
