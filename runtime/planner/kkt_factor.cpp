@@ -97,10 +97,9 @@ bool split_kkt(const SymmetricPattern& p, std::vector<int>& dense, std::vector<i
   return true;
 }
 
-KktFactorInfo factorise_kkt(const SymmetricPattern& p, const double* values,
-                            const std::vector<int>& dense, const std::vector<int>& partner,
-                            double pivot_tolerance, double* reals, size_t nreals, int* ints,
-                            size_t nints) {
+KktFactorInfo factorise_kkt(const SymmetricPattern& p, const double* values, const int* dense,
+                            const int* partner, double pivot_tolerance, double* reals,
+                            size_t nreals, int* ints, size_t nints) {
   const size_t n = static_cast<size_t>(p.n);
   // The entries, summed: diagonals, each component node's entry to its partner and to D's
   // nodes, and the entries among D's nodes.
@@ -156,7 +155,7 @@ KktFactorInfo factorise_kkt(const SymmetricPattern& p, const double* values,
   // Pivot blocks: accepted, or their nodes delayed into D.
   const double max_growth = pivot_tolerance > 0.0 ? 1.0 / pivot_tolerance : HUGE_VAL;
   std::vector<char>& in_dense = ws.in_dense;
-  in_dense.assign(dense.begin(), dense.end());
+  in_dense.assign(dense, dense + n);
   std::vector<Block>& blocks = ws.blocks;
   std::vector<int>& l_node = ws.l_node;       // L's rows as nodes (positions in D once D is known)
   std::vector<double>& l_value = ws.l_value;  // two per row
@@ -304,8 +303,7 @@ KktFactorInfo factorise_kkt(const SymmetricPattern& p, const double* values,
   return info;
 }
 
-void solve_kkt(const double* reals, const int* ints, int n, double* rhs, double* work) {
-  (void)n;
+void solve_kkt(const double* reals, const int* ints, double* rhs, double* work) {
   const size_t nd = static_cast<size_t>(ints[0]), nb = static_cast<size_t>(ints[1]);
   const int* dense_nodes = ints + kHeader;
   const int* pivot = dense_nodes + nd;

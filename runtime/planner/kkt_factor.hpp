@@ -59,17 +59,17 @@ struct KktFactorInfo {
   size_t reals_needed = 0, ints_needed = 0;
 };
 
-/// Factorises the matrix with PATTERN and VALUES (one per entry) under the split (split_kkt),
+/// Factorises the matrix with PATTERN and VALUES (one per entry) under the split (split_kkt's
+/// DENSE and PARTNER, n entries each),
 /// accepting a pivot block when max |L| <= 1 / pivot_tolerance. Writes the factor to REALS and
 /// INTS (their sizes NREALS, NINTS); VALUES may alias REALS (they are read first).
-KktFactorInfo factorise_kkt(const SymmetricPattern& pattern, const double* values,
-                            const std::vector<int>& dense, const std::vector<int>& partner,
-                            double pivot_tolerance, double* reals, size_t nreals, int* ints,
-                            size_t nints);
+KktFactorInfo factorise_kkt(const SymmetricPattern& pattern, const double* values, const int* dense,
+                            const int* partner, double pivot_tolerance, double* reals,
+                            size_t nreals, int* ints, size_t nints);
 
-/// Solves with the factor in REALS and INTS for one right-hand side RHS (N entries, overwritten
-/// by the solution); WORK holds at least dense_size entries.
-void solve_kkt(const double* reals, const int* ints, int n, double* rhs, double* work);
+/// Solves with the factor in REALS and INTS for one right-hand side RHS (the matrix's n entries,
+/// overwritten by the solution); WORK holds at least dense_size entries.
+void solve_kkt(const double* reals, const int* ints, double* rhs, double* work);
 
 /// A dense symmetric matrix's Bunch-Kaufman factor P A P^T = L D L^T (lower, column-major, in
 /// place, LAPACK dsytf2's pivoting with alpha = (1 + sqrt 17) / 8). PIVOT[k] >= 0: a 1 x 1 pivot

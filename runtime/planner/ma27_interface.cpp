@@ -15,7 +15,7 @@ namespace {
 // MA27's arguments (HSL's documentation): Fortran arrays, 1-based indices; INFO(1) is the
 // status, INFO(2) a size or rank, INFO(5) and INFO(6) the real and integer space to allocate,
 // INFO(15) the negative eigenvalues. The split is kept in IKEEP (3N integers Ipopt holds from the
-// analysis to every factorisation): D's flags, then each node's partner + 1.
+// analysis to every factorisation): split_kkt's D flags, then each node's partner.
 
 struct Pattern {
   std::vector<int> row, col;
@@ -54,7 +54,7 @@ extern "C" void kkt_ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfin
   const size_t nd = static_cast<size_t>(std::count(dense.begin(), dense.end(), 1));
   for (size_t v = 0; v < nn; ++v) {
     ikeep[v] = dense[v];
-    ikeep[nn + v] = partner[v] + 1;
+    ikeep[nn + v] = partner[v];
   }
   // Space for the factor without delays (factorise_kkt asks for more when it delays blocks).
   info[4] = static_cast<ipfint>(nd * nd + 3 * nn + 2 * entries + 1);
@@ -66,11 +66,7 @@ extern "C" void kkt_ma27bd(ipfint* n, ipfint* nz, const ipfint* irn, const ipfin
                            ipfint* maxfrt, ipfint*, ipfint*, double* cntl, ipfint* info) {
   std::fill(info, info + 20, 0);
   const Pattern& p = zero_based(*n, *nz, irn, icn);
-  const size_t nn = static_cast<size_t>(*n);
-  const std::vector<int> dense(ikeep, ikeep + nn);
-  std::vector<int> partner(ikeep + nn, ikeep + 2 * nn);
-  for (int& w : partner) --w;
-  const KktFactorInfo f = factorise_kkt(p.view, a, dense, partner, cntl[0], a,
+  const KktFactorInfo f = factorise_kkt(p.view, a, ikeep, ikeep + *n, cntl[0], a,
                                         static_cast<size_t>(*la), iw, static_cast<size_t>(*liw));
   *maxfrt = std::max(1, f.dense_size);
   switch (f.status) {
@@ -93,9 +89,9 @@ extern "C" void kkt_ma27bd(ipfint* n, ipfint* nz, const ipfint* irn, const ipfin
   }
 }
 
-extern "C" void kkt_ma27cd(ipfint* n, double* a, ipfint*, ipfint* iw, ipfint*, double* w, ipfint*,
+extern "C" void kkt_ma27cd(ipfint*, double* a, ipfint*, ipfint* iw, ipfint*, double* w, ipfint*,
                            double* rhs, ipfint*, ipfint*, ipfint*, double*) {
-  solve_kkt(a, iw, *n, rhs, w);
+  solve_kkt(a, iw, rhs, w);
 }
 
 }  // namespace

@@ -144,9 +144,9 @@ Factored factorise(const Matrix& m, double pivot_tolerance = 1e-8, bool alias = 
   f.ints.resize(1);
   for (int attempt = 0; attempt < 3; ++attempt) {
     if (alias) std::copy(m.value.begin(), m.value.end(), f.reals.begin());
-    f.info = factorise_kkt(m.pattern(), alias ? f.reals.data() : m.value.data(), dense, partner,
-                           pivot_tolerance, f.reals.data(), f.reals.size(), f.ints.data(),
-                           f.ints.size());
+    f.info = factorise_kkt(m.pattern(), alias ? f.reals.data() : m.value.data(), dense.data(),
+                           partner.data(), pivot_tolerance, f.reals.data(), f.reals.size(),
+                           f.ints.data(), f.ints.size());
     if (f.info.status == KktStatus::NeedReals) f.reals.resize(f.info.reals_needed);
     if (f.info.status == KktStatus::NeedInts) f.ints.resize(f.info.ints_needed);
     if (f.info.status == KktStatus::Ok || f.info.status == KktStatus::Singular) break;
@@ -173,9 +173,9 @@ double relative_residual(const Matrix& m, const std::vector<double>& x,
   return r / (na * nx + nb);
 }
 
-std::vector<double> solve(const Factored& f, int n, std::vector<double> b) {
+std::vector<double> solve(const Factored& f, std::vector<double> b) {
   std::vector<double> work(static_cast<size_t>(std::max(1, f.info.dense_size)));
-  solve_kkt(f.reals.data(), f.ints.data(), n, b.data(), work.data());
+  solve_kkt(f.reals.data(), f.ints.data(), b.data(), work.data());
   return b;
 }
 
@@ -247,7 +247,7 @@ TEST(KktFactor, SolvesIpoptsSystemsWithTheirInertia) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::vector<double> b(static_cast<size_t>(m.n));
     for (double& x : b) x = u(rng);
-    EXPECT_LT(relative_residual(m, solve(f, m.n, b), b), 1e-12) << "trial " << trial;
+    EXPECT_LT(relative_residual(m, solve(f, b), b), 1e-12) << "trial " << trial;
   }
 }
 
@@ -263,7 +263,7 @@ TEST(KktFactor, BlocksWithTooMuchGrowthJoinTheDenseFactor) {
   for (const Factored* f : {&loose, &strict}) {
     EXPECT_EQ(f->info.negative_eigenvalues, nc + nd);
     std::vector<double> b(static_cast<size_t>(m.n), 1.0);
-    EXPECT_LT(relative_residual(m, solve(*f, m.n, b), b), 1e-10);
+    EXPECT_LT(relative_residual(m, solve(*f, b), b), 1e-10);
   }
 }
 
@@ -292,16 +292,17 @@ TEST(KktFactor, SaysHowMuchSpaceItNeedsAndIndicesOutOfRangeAreRefused) {
   ASSERT_TRUE(split_kkt(m.pattern(), dense, partner));
   std::vector<double> reals(4);
   std::vector<int> ints(1000);
-  const KktFactorInfo small = factorise_kkt(m.pattern(), m.value.data(), dense, partner, 1e-8,
-                                            reals.data(), reals.size(), ints.data(), ints.size());
+  const KktFactorInfo small =
+      factorise_kkt(m.pattern(), m.value.data(), dense.data(), partner.data(), 1e-8, reals.data(),
+                    reals.size(), ints.data(), ints.size());
   EXPECT_EQ(small.status, KktStatus::NeedReals);
   reals.resize(small.reals_needed);
-  EXPECT_EQ(factorise_kkt(m.pattern(), m.value.data(), dense, partner, 1e-8, reals.data(),
-                          reals.size(), ints.data(), 2)
+  EXPECT_EQ(factorise_kkt(m.pattern(), m.value.data(), dense.data(), partner.data(), 1e-8,
+                          reals.data(), reals.size(), ints.data(), 2)
                 .status,
             KktStatus::NeedInts);
-  EXPECT_EQ(factorise_kkt(m.pattern(), m.value.data(), dense, partner, 1e-8, reals.data(),
-                          reals.size(), ints.data(), ints.size())
+  EXPECT_EQ(factorise_kkt(m.pattern(), m.value.data(), dense.data(), partner.data(), 1e-8,
+                          reals.data(), reals.size(), ints.data(), ints.size())
                 .status,
             KktStatus::Ok);
 
