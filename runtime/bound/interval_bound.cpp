@@ -29,24 +29,39 @@ IntervalBounder::IntervalBounder(const KernelSet& kernels, const InputEnclosures
 
 std::vector<Bound> IntervalBounder::uniform(const std::vector<Affine>& gs, double s0, double s1,
                                             const BoundSettings& settings) {
+  return uniform(gs, s0, s1, settings, 0, settings.splits);
+}
+
+std::vector<Bound> IntervalBounder::uniform(const std::vector<Affine>& gs, double s0, double s1,
+                                            const BoundSettings& settings, int first, int count) {
   if (settings.splits < 1) throw std::invalid_argument("splits must be >= 1");
+  if (first < 0 || count < 0 || first + count > settings.splits)
+    throw std::invalid_argument("sub-intervals outside the splitting");
   std::vector<Bound> out(gs.size(), Bound{Interval::empty(), s0, s1});
-  for (int i = 0; i < settings.splits; ++i) {
+  std::vector<Bound> piece_bounds(gs.size());
+  for (int i = first; i < first + count; ++i) {
     const double a = split_point(s0, s1, i, settings.splits),
                  b = split_point(s0, s1, i + 1, settings.splits);
     for (const SplinePiece& p : pieces(a, b)) {
       piece_.evaluate(p.lo, p.hi, p.span, settings.form, settings.order);
-      for (size_t g = 0; g < gs.size(); ++g) {
-        const Interval e = enclosure_or_entire(piece_, gs[g]);
-        if (is_empty(out[g].enclosure) || e.hi > out[g].enclosure.hi) {
-          out[g].worst_lo = p.lo;
-          out[g].worst_hi = p.hi;
-        }
-        out[g].enclosure = hull(out[g].enclosure, e);
-      }
+      for (size_t g = 0; g < gs.size(); ++g)
+        piece_bounds[g] = Bound{enclosure_or_entire(piece_, gs[g]), p.lo, p.hi};
+      merge_bounds(out, piece_bounds);
     }
   }
   return out;
+}
+
+void merge_bounds(std::vector<Bound>& into, const std::vector<Bound>& part) {
+  if (into.size() != part.size()) throw std::invalid_argument("merge_bounds: sizes differ");
+  for (size_t g = 0; g < into.size(); ++g) {
+    if (is_empty(part[g].enclosure)) continue;  // no sub-interval in the part
+    if (is_empty(into[g].enclosure) || part[g].enclosure.hi > into[g].enclosure.hi) {
+      into[g].worst_lo = part[g].worst_lo;
+      into[g].worst_hi = part[g].worst_hi;
+    }
+    into[g].enclosure = hull(into[g].enclosure, part[g].enclosure);
+  }
 }
 
 IntervalBounder::Adaptive IntervalBounder::adaptive(const Affine& g, double s0, double s1,

@@ -32,6 +32,10 @@ class IntervalBounder {
   /// sub-intervals (and at knots). The hull of the sub-interval enclosures contains the range.
   std::vector<Bound> uniform(const std::vector<Affine>& gs, double s0, double s1,
                              const BoundSettings& settings);
+  /// The same over sub-intervals FIRST .. FIRST + COUNT - 1 of that splitting only. Parts merged
+  /// in order (merge_bounds) give uniform's bounds to the bit, worst sub-interval included.
+  std::vector<Bound> uniform(const std::vector<Affine>& gs, double s0, double s1,
+                             const BoundSettings& settings, int first, int count);
 
   /// Best-first bisection on one function: stops when the guaranteed upper bound of max g over
   /// [s0, s1] is within TOL of a guaranteed lower bound of it (an enclosure at a point), when it
@@ -56,6 +60,10 @@ class IntervalBounder {
   const InputEnclosures& inputs_;
   PieceEnclosure piece_;
 };
+
+/// INTO, the bounds over some sub-intervals, with PART, over the ones that follow: the hull,
+/// and the first sub-interval whose upper bound is the largest, as uniform takes them.
+void merge_bounds(std::vector<Bound>& into, const std::vector<Bound>& part);
 
 /// The I-th of N equal sub-intervals of [s0, s1]: consecutive ones share their endpoint exactly
 /// and the last ends at s1, so together they cover [s0, s1].

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "frontend/errors.hpp"
 #include "runtime/cli/command.hpp"
@@ -76,12 +77,18 @@ Command add_plan_command(CLI::App& app) {
     std::string output;
     bool verbose = false;
     std::vector<std::string> ipopt;
+    int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand("plan", "solve a planning problem (Ipopt) and certify it");
   f->problem.add_to(*cmd);
   cmd->add_option("-o,--output", f->output, "trajectory file to write (JSON)")->required();
   cmd->add_flag("--verbose", f->verbose, "Ipopt's iteration log");
+  cmd->add_option("--threads", f->threads,
+                  "threads sharing each evaluation of a solve (the plan is the same to the bit "
+                  "with any number)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   cmd->add_option("--ipopt", f->ipopt,
                   "an Ipopt option NAME=VALUE for the solves (repeatable; applied last; the "
                   "certificate and the checks do not depend on it)");
@@ -97,6 +104,7 @@ Command add_plan_command(CLI::App& app) {
         planner::PlanOptions options;
         options.verbose = f->verbose;
         options.ipopt_options = f->ipopt;
+        options.threads = f->threads;
         if (p.walk) return plan_walk_command(p, f->output, options);
         const ModelWithKernels mk = checked_kernels(p);
         const planner::PlanResult r = planner::plan(p, mk, options);

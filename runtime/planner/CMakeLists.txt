@@ -3,9 +3,11 @@
 # config: pkg-config `ipopt` (headers under coin/).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Threads REQUIRED)
 
 add_library(safemotion_planner
   boundary.cpp
+  evaluation_threads.cpp
   nlp.cpp
   joined_nlp.cpp
   setup.cpp
@@ -23,4 +25,5 @@ add_library(safemotion_planner
   step_figures.cpp
   summary.cpp
 )
-target_link_libraries(safemotion_planner PUBLIC safemotion_runtime PRIVATE PkgConfig::IPOPT)
+target_link_libraries(safemotion_planner PUBLIC safemotion_runtime Threads::Threads
+                      PRIVATE PkgConfig::IPOPT)

@@ -104,9 +104,31 @@ PlannerNlp::PlannerNlp(const KernelSet& kernels, NlpSpec spec)
     gauss_legendre(spec_.quadrature_points, gl_nodes_, gl_weights_);
   build_structure();
   find_negated_rows();
-  in_.resize(static_cast<size_t>(kernels_.inputs()));
-  jac_kernel_.resize(static_cast<size_t>(kernels_.inputs() * kernels_.outputs()));
-  out_grad_.resize(static_cast<size_t>(kernels_.outputs()));
+  set_threads(nullptr);
+}
+
+void PlannerNlp::set_threads(EvaluationThreads* threads) {
+  threads_ = threads;
+  scratch_.resize(static_cast<size_t>(threads ? threads->size() : 1));
+  for (Scratch& w : scratch_) {
+    w.in.resize(static_cast<size_t>(kernels_.inputs()));
+    w.jac_kernel.resize(static_cast<size_t>(kernels_.inputs() * kernels_.outputs()));
+  }
+}
+
+void PlannerNlp::for_each(int count, const std::function<void(int, Scratch&)>& task) {
+  if (threads_)
+    threads_->run(count,
+                  [&](int i, int thread) { task(i, scratch_[static_cast<size_t>(thread)]); });
+  else
+    for (int i = 0; i < count; ++i) task(i, scratch_[0]);
+}
+
+void PlannerNlp::collect_points() {
+  for (Scratch& w : scratch_) {
+    counters_.point_evaluations += w.points;
+    w.points = 0;
+  }
 }
 
 void PlannerNlp::build_structure() {
@@ -225,47 +247,49 @@ Trajectory PlannerNlp::trajectory(const double* x) const {
   return map_.to_trajectory(basis_, std::vector<double>(x, x + num_variables()));
 }
 
-void PlannerNlp::point(const Trajectory& t, double s, bool gradients, Point& out) {
+void PlannerNlp::point(const Trajectory& t, double s, bool gradients, Point& out, Scratch& w) {
   const int n = kernels_.joints, nin = kernels_.inputs(), nout = kernels_.outputs();
   const int nv = num_variables();
-  t.sample_with_derivatives(s, sample_, derivs_);
+  const TrajectorySample& sample = w.sample;
+  const TrajectoryDerivatives& derivs = w.derivs;
+  t.sample_with_derivatives(s, w.sample, w.derivs);
   for (int i = 0; i < n; ++i) {
-    in_[static_cast<size_t>(i)] = sample_.q[static_cast<size_t>(i)];
-    in_[static_cast<size_t>(n + i)] = sample_.qd[static_cast<size_t>(i)];
-    in_[static_cast<size_t>(2 * n + i)] = sample_.qdd[static_cast<size_t>(i)];
+    w.in[static_cast<size_t>(i)] = sample.q[static_cast<size_t>(i)];
+    w.in[static_cast<size_t>(n + i)] = sample.qd[static_cast<size_t>(i)];
+    w.in[static_cast<size_t>(2 * n + i)] = sample.qdd[static_cast<size_t>(i)];
   }
   out.signals.resize(static_cast<size_t>(nin + nout));
-  std::copy(in_.begin(), in_.end(), out.signals.begin());
-  ++counters_.point_evaluations;
+  std::copy(w.in.begin(), w.in.end(), out.signals.begin());
+  ++w.points;
   if (!gradients) {
-    kernels_.values(in_.data(), out.signals.data() + nin);
+    kernels_.values(w.in.data(), out.signals.data() + nin);
     return;
   }
-  kernels_.jacobian(in_.data(), out.signals.data() + nin, jac_kernel_.data());
+  kernels_.jacobian(w.in.data(), out.signals.data() + nin, w.jac_kernel.data());
   // d(inputs)/dX: input q_i depends on P[i][first + a] (weights dq_dp[a]), q-dot and q-ddot on
   // the same control points and on T.
   out.dsignals.assign(static_cast<size_t>((nin + nout) * nv), 0.0);
   double* din = out.dsignals.data();
-  const int m = static_cast<int>(derivs_.dq_dp.size());
+  const int m = static_cast<int>(derivs.dq_dp.size());
   for (int i = 0; i < n; ++i) {
     for (int a = 0; a < m; ++a) {
-      for (const CyclicMap::Term& t : map_.terms(i, derivs_.first + a)) {
+      for (const CyclicMap::Term& t : map_.terms(i, derivs.first + a)) {
         const int col = t.parameter;
-        din[i * nv + col] += t.weight * derivs_.dq_dp[static_cast<size_t>(a)];
-        din[(n + i) * nv + col] += t.weight * derivs_.dqd_dp[static_cast<size_t>(a)];
-        din[(2 * n + i) * nv + col] += t.weight * derivs_.dqdd_dp[static_cast<size_t>(a)];
+        din[i * nv + col] += t.weight * derivs.dq_dp[static_cast<size_t>(a)];
+        din[(n + i) * nv + col] += t.weight * derivs.dqd_dp[static_cast<size_t>(a)];
+        din[(2 * n + i) * nv + col] += t.weight * derivs.dqdd_dp[static_cast<size_t>(a)];
       }
     }
-    din[(n + i) * nv + CyclicMap::kDurationIndex] += derivs_.dqd_dT[static_cast<size_t>(i)];
-    din[(2 * n + i) * nv + CyclicMap::kDurationIndex] += derivs_.dqdd_dT[static_cast<size_t>(i)];
+    din[(n + i) * nv + CyclicMap::kDurationIndex] += derivs.dqd_dT[static_cast<size_t>(i)];
+    din[(2 * n + i) * nv + CyclicMap::kDurationIndex] += derivs.dqdd_dT[static_cast<size_t>(i)];
   }
   for (int o = 0; o < nout; ++o) {
     double* row = din + (nin + o) * nv;
     for (int k = 0; k < nin; ++k) {
-      const double w = jac_kernel_[static_cast<size_t>(o * nin + k)];
-      if (w == 0.0) continue;
+      const double weight = w.jac_kernel[static_cast<size_t>(o * nin + k)];
+      if (weight == 0.0) continue;
       const double* src = din + k * nv;
-      for (int v = 0; v < nv; ++v) row[v] += w * src[v];
+      for (int v = 0; v < nv; ++v) row[v] += weight * src[v];
     }
   }
 }
@@ -303,72 +327,119 @@ bool PlannerNlp::evaluate(const double* x) {
   eval_.points.assign(rows_.size(), 0.0);
   try {
     const Trajectory t = trajectory(x);
-    Point p;
+    Scratch& w = scratch_[0];
     for (int e = 0; e < ne; ++e) {
       const PoseEquality& eq = spec_.equalities[static_cast<size_t>(e)];
-      point(t, eq.s, false, p);
-      eval_.g[static_cast<size_t>(e)] = equality_value(eq, p, nullptr);
+      point(t, eq.s, false, w.p, w);
+      eval_.g[static_cast<size_t>(e)] = equality_value(eq, w.p, nullptr);
     }
     const Discretisation& d = spec_.discretisation;
     const size_t nc = gs_.size();
+    const int groups = nc == 0 ? 0 : static_cast<int>(grouped_rows_ / nc);
     if (d.method == MethodKind::Classical) {
       for (size_t r = 0; r < grouped_rows_; r += nc) {
-        point(t, rows_[r].s0, false, p);
+        point(t, rows_[r].s0, false, w.p, w);
         for (size_t c = 0; c < nc; ++c) {
-          eval_.g[ne + r + c] = evaluate_affine(gs_[c], p.signals);
+          eval_.g[ne + r + c] = evaluate_affine(gs_[c], w.p.signals);
           eval_.points[r + c] = rows_[r].s0;
         }
       }
-    } else {
+    } else if (d.tol > 0.0) {
+      // Interval by interval, each on any thread: every row of a group is written by its task.
       const InputEnclosures inputs(t);
-      IntervalBounder bounder(kernels_, inputs);
-      for (size_t r = 0; r < grouped_rows_; r += nc) {
-        const double s0 = rows_[r].s0, s1 = rows_[r].s1;
-        if (d.tol > 0.0) {
-          for (size_t c = 0; c < nc; ++c) {
-            const IntervalBounder::Adaptive a =
-                bounder.adaptive(gs_[c], s0, s1, bound_settings_, d.tol, -kInf);
-            eval_.g[ne + r + c] = a.upper;
-            eval_.points[r + c] = 0.5 * a.worst_lo + 0.5 * a.worst_hi;
-          }
-        } else {
-          const std::vector<Bound> b = bounder.uniform(gs_, s0, s1, bound_settings_);
-          for (size_t c = 0; c < nc; ++c) eval_.g[ne + r + c] = b[c].enclosure.hi;
-          sampled_maxima(t, s0, s1, d.splits, r, p);
+      std::vector<long> enclosures(static_cast<size_t>(groups), 0);
+      for_each(groups, [&](int k, Scratch&) {
+        const size_t r = static_cast<size_t>(k) * nc;
+        IntervalBounder bounder(kernels_, inputs);
+        for (size_t c = 0; c < nc; ++c) {
+          const IntervalBounder::Adaptive a =
+              bounder.adaptive(gs_[c], rows_[r].s0, rows_[r].s1, bound_settings_, d.tol, -kInf);
+          eval_.g[ne + r + c] = a.upper;
+          eval_.points[r + c] = 0.5 * a.worst_lo + 0.5 * a.worst_hi;
+        }
+        enclosures[static_cast<size_t>(k)] = bounder.evaluations();
+      });
+      for (long e : enclosures) counters_.interval_evaluations += e;
+    } else {
+      // Sub-interval by sub-interval, each on any thread, then merged in order: the same bounds
+      // and sampled maxima as one pass over the interval.
+      const InputEnclosures inputs(t);
+      const int splits = d.splits;
+      struct Part {
+        std::vector<Bound> bounds;
+        SampledMaxima maxima;
+        long enclosures = 0;
+      };
+      std::vector<Part> parts(static_cast<size_t>(groups * splits));
+      for_each(groups * splits, [&](int task, Scratch& ws) {
+        const int k = task / splits, i = task % splits;
+        const InequalityRow& row = rows_[static_cast<size_t>(k) * nc];
+        Part& part = parts[static_cast<size_t>(task)];
+        IntervalBounder bounder(kernels_, inputs);
+        part.bounds = bounder.uniform(gs_, row.s0, row.s1, bound_settings_, i, 1);
+        part.enclosures = bounder.evaluations();
+        // Sub-interval i's samples: its start and middle, and after the last one its end.
+        sampled_maxima(t, row.s0, row.s1, 2 * splits, 2 * i,
+                       i + 1 == splits ? 2 * i + 2 : 2 * i + 1, ws, part.maxima);
+      });
+      for (int k = 0; k < groups; ++k) {
+        const size_t r = static_cast<size_t>(k) * nc;
+        Part& first = parts[static_cast<size_t>(k * splits)];
+        for (int i = 1; i < splits; ++i) {
+          const Part& next = parts[static_cast<size_t>(k * splits + i)];
+          merge_bounds(first.bounds, next.bounds);
+          merge_maxima(first.maxima, next.maxima);
+        }
+        for (size_t c = 0; c < nc; ++c) {
+          eval_.g[ne + r + c] = first.bounds[c].enclosure.hi;
+          eval_.points[r + c] = first.maxima.at[c];
         }
       }
-      counters_.interval_evaluations += bounder.evaluations();
+      for (const Part& part : parts) counters_.interval_evaluations += part.enclosures;
     }
     // Instant rows: the value at their instant, for either method (certify bounds it there).
     for (size_t r = grouped_rows_; r < rows_.size(); ++r) {
-      point(t, rows_[r].s0, false, p);
+      point(t, rows_[r].s0, false, w.p, w);
       const Constraint& c = spec_.constraints[static_cast<size_t>(rows_[r].constraint)];
-      eval_.g[ne + r] = evaluate_affine(c.g, p.signals);
+      eval_.g[ne + r] = evaluate_affine(c.g, w.p.signals);
       eval_.points[r] = rows_[r].s0;
     }
   } catch (const std::invalid_argument&) {
+    collect_points();
     return false;  // no trajectory for this X (T <= 0 or not finite)
   }
+  collect_points();
   eval_.ok = all_finite(eval_.g);
   return eval_.ok;
 }
 
-void PlannerNlp::sampled_maxima(const Trajectory& t, double s0, double s1, int splits, size_t r,
-                                Point& p) {
+void PlannerNlp::sampled_maxima(const Trajectory& t, double s0, double s1, int samples, int first,
+                                int last, Scratch& w, SampledMaxima& out) {
   const size_t nc = gs_.size();
-  std::vector<double> best(nc, -kInf);
-  const int samples = 2 * splits;
-  for (int i = 0; i <= samples; ++i) {
+  out.best.assign(nc, -kInf);
+  out.at.assign(nc, 0.0);
+  out.found.assign(nc, false);
+  for (int i = first; i <= last; ++i) {
     const double s = split_point(s0, s1, i, samples);
-    point(t, s, false, p);
+    point(t, s, false, w.p, w);
     for (size_t c = 0; c < nc; ++c) {
-      const double v = evaluate_affine(gs_[c], p.signals);
-      if (v > best[c] || i == 0) {
-        best[c] = v;
-        eval_.points[r + c] = s;
+      const double v = evaluate_affine(gs_[c], w.p.signals);
+      if (v > out.best[c] || i == 0) {
+        out.best[c] = v;
+        out.at[c] = s;
+        out.found[c] = true;
       }
     }
   }
+}
+
+void PlannerNlp::merge_maxima(SampledMaxima& into, const SampledMaxima& next) {
+  for (size_t c = 0; c < into.best.size(); ++c)
+    if (next.found[c] && (!into.found[c] || next.best[c] > into.best[c])) {
+      into.best[c] = next.best[c];
+      into.at[c] = next.at[c];
+      into.found[c] = true;
+    }
 }
 
 bool PlannerNlp::constraints(const double* x, double* g) {
@@ -390,21 +461,27 @@ bool PlannerNlp::dense_jacobian(const double* x) {
     ++counters_.jacobian_evaluations;
     eval_.jac.assign(static_cast<size_t>(num_constraints() * nv), 0.0);
     const Trajectory t = trajectory(x);
-    std::map<double, Point> at;  // gradients at each distinct point
-    auto get = [&](double s) -> const Point& {
-      auto it = at.find(s);
-      if (it == at.end()) {
-        it = at.emplace(s, Point()).first;
-        point(t, s, true, it->second);
-      }
-      return it->second;
+    // The gradients at each distinct point, point by point on any thread.
+    sites_.assign(eval_.points.begin(), eval_.points.end());
+    for (const PoseEquality& eq : spec_.equalities) sites_.push_back(eq.s);
+    if (!all_finite(sites_)) return false;  // never: they are instants of [0, 1]
+    std::sort(sites_.begin(), sites_.end());
+    sites_.erase(std::unique(sites_.begin(), sites_.end()), sites_.end());
+    site_points_.resize(sites_.size());
+    for_each(static_cast<int>(sites_.size()), [&](int i, Scratch& w) {
+      point(t, sites_[static_cast<size_t>(i)], true, site_points_[static_cast<size_t>(i)], w);
+    });
+    collect_points();
+    auto at = [&](double s) -> const Point& {
+      const auto it = std::lower_bound(sites_.begin(), sites_.end(), s);
+      return site_points_[static_cast<size_t>(it - sites_.begin())];
     };
     for (int e = 0; e < ne; ++e) {
       const PoseEquality& eq = spec_.equalities[static_cast<size_t>(e)];
-      equality_value(eq, get(eq.s), eval_.jac.data() + static_cast<size_t>(e * nv));
+      equality_value(eq, at(eq.s), eval_.jac.data() + static_cast<size_t>(e * nv));
     }
     for (size_t r = 0; r < rows_.size(); ++r) {
-      const Point& p = get(eval_.points[r]);
+      const Point& p = at(eval_.points[r]);
       double* row = eval_.jac.data() + (ne + r) * static_cast<size_t>(nv);
       for (const auto& [k, w] :
            spec_.constraints[static_cast<size_t>(rows_[r].constraint)].g.terms) {
@@ -435,11 +512,12 @@ bool PlannerNlp::cost(const double* x, double& value, double* gradient) {
         const int row = kernels_.inputs() + kernels_.layout.energy;
         const int spans = basis_.num_spans();
         double sum = 0.0;
-        Point p;
+        Scratch& w0 = scratch_[0];
+        Point& p = w0.p;
         for (int r = 0; r < spans; ++r) {
           const double a = split_point(0.0, 1.0, r, spans), b = split_point(0.0, 1.0, r + 1, spans);
           for (size_t q = 0; q < gl_nodes_.size(); ++q) {
-            point(t, a + (b - a) * gl_nodes_[q], true, p);
+            point(t, a + (b - a) * gl_nodes_[q], true, p, w0);
             const double w = (b - a) * gl_weights_[q];
             sum += w * p.signals[static_cast<size_t>(row)];
             const double* src = p.dsignals.data() + static_cast<size_t>(row * nv);
@@ -454,6 +532,7 @@ bool PlannerNlp::cost(const double* x, double& value, double* gradient) {
       } catch (const std::invalid_argument&) {
         cost_.ok = false;
       }
+      collect_points();
     }
   }
   if (!cost_.ok) return false;
@@ -464,10 +543,11 @@ bool PlannerNlp::cost(const double* x, double& value, double* gradient) {
 
 std::vector<double> PlannerNlp::point_values(const double* x, double s) {
   const Trajectory t = trajectory(x);
-  Point p;
-  point(t, s, false, p);
+  Scratch& w = scratch_[0];
+  point(t, s, false, w.p, w);
+  collect_points();
   std::vector<double> out;
-  for (const Constraint& c : spec_.constraints) out.push_back(evaluate_affine(c.g, p.signals));
+  for (const Constraint& c : spec_.constraints) out.push_back(evaluate_affine(c.g, w.p.signals));
   return out;
 }
 

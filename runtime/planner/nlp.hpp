@@ -31,13 +31,14 @@
 // equalities + k * whole-motion constraints + c); then one row per instant constraint.
 #pragma once
 
-#include <map>
+#include <functional>
 #include <utility>
 #include <vector>
 
 #include "runtime/bound/constraints.hpp"
 #include "runtime/bound/interval_bound.hpp"
 #include "runtime/planner/boundary.hpp"
+#include "runtime/planner/evaluation_threads.hpp"
 #include "runtime/planner/solver_nlp.hpp"
 #include "runtime/problem/problem.hpp"
 #include "runtime/trajectory/trajectory.hpp"
@@ -135,18 +136,42 @@ class PlannerNlp : public SolverNlp {
   Trajectory trajectory(const double* x) const;
   const NlpCounters& counters() const { return counters_; }
 
+  /// Shares the safe rows' enclosures (interval by interval) and the Jacobian's gradients
+  /// (point by point) among THREADS; nullptr: this thread alone. The values do not depend on it.
+  /// THREADS must outlive its use here, and serve one evaluation at a time.
+  void set_threads(EvaluationThreads* threads);
+
  private:
   /// Signals at one s and, with gradients, d(signal)/dX (signals x variables, row-major).
   struct Point {
     std::vector<double> signals;
     std::vector<double> dsignals;
   };
-  void point(const Trajectory& t, double s, bool gradients, Point& out);
+  /// One thread's scratch for point() and what it counted there.
+  struct Scratch {
+    TrajectorySample sample;
+    TrajectoryDerivatives derivs;
+    std::vector<double> in, jac_kernel;
+    Point p;
+    long points = 0;
+  };
+  void point(const Trajectory& t, double s, bool gradients, Point& out, Scratch& w);
+  /// TASK(i, scratch) for i in [0, COUNT), on the threads when set.
+  void for_each(int count, const std::function<void(int, Scratch&)>& task);
+  void collect_points();                 // the scratches' point counts join counters_
   bool evaluate(const double* x);        // constraint values, cached by x
   bool dense_jacobian(const double* x);  // eval_.jac at x, cached with the values
-  /// For each constraint, the sampled point of [s0, s1] (sub-interval ends and middles) where g
-  /// is largest: where the gradient of row group R is taken.
-  void sampled_maxima(const Trajectory& t, double s0, double s1, int splits, size_t r, Point& p);
+  /// For each constraint, the sample of [s0, s1] (sub-interval ends and middles) where g is
+  /// largest, the first of them on a tie: where the gradient of its row is taken.
+  struct SampledMaxima {
+    std::vector<double> best, at;
+    std::vector<bool> found;  // at is one of the samples looked at
+  };
+  /// Over samples FIRST .. LAST of the SAMPLES + 1 points split_point(s0, s1, i, SAMPLES).
+  void sampled_maxima(const Trajectory& t, double s0, double s1, int samples, int first, int last,
+                      Scratch& w, SampledMaxima& out);
+  /// INTO, over some samples, with NEXT, over the ones after them: as one pass over both.
+  static void merge_maxima(SampledMaxima& into, const SampledMaxima& next);
   double equality_value(const PoseEquality& eq, const Point& p, double* grad_out) const;
   void build_structure();
   void find_negated_rows();
@@ -178,10 +203,10 @@ class PlannerNlp : public SolverNlp {
     double value = 0.0;
     std::vector<double> gradient;
   } cost_;
-  // Scratch.
-  TrajectorySample sample_;
-  TrajectoryDerivatives derivs_;
-  std::vector<double> in_, jac_kernel_, din_, out_grad_;
+  EvaluationThreads* threads_ = nullptr;
+  std::vector<Scratch> scratch_;  // one per thread
+  std::vector<double> sites_;     // the Jacobian's distinct points, increasing
+  std::vector<Point> site_points_;
 };
 
 }  // namespace safemotion::planner

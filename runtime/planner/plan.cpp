@@ -289,6 +289,10 @@ Json safe_discretisation_json(const Discretisation& d) {
   return j;
 }
 
+std::unique_ptr<EvaluationThreads> evaluation_threads(int threads) {
+  return threads > 1 ? std::make_unique<EvaluationThreads>(threads) : nullptr;
+}
+
 PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOptions& options) {
   if (!mk.kernels) throw InternalError("plan: no kernels for the model");
   const KernelSet& kernels = *mk.kernels;
@@ -304,6 +308,8 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
   PlannerNlp nlp(
       kernels,
       make_nlp_spec(problem, model, tightened(r.constraints, problem.solver.margin), r.boundary));
+  const std::unique_ptr<EvaluationThreads> threads = evaluation_threads(options.threads);
+  nlp.set_threads(threads.get());
   r.x0 = options.initial ? nlp.map().to_parameters(*options.initial)
                          : initial_guess(nlp, model, problem, problem.seed);
   const IpoptSettings settings = solver_settings(problem, nlp.num_variables(), options);
@@ -316,10 +322,12 @@ PlanResult plan(const Problem& problem, const ModelWithKernels& mk, const PlanOp
     PlannerNlp grid(kernels,
                     make_nlp_spec(classical, model, tightened(r.constraints, problem.solver.margin),
                                   r.boundary));
+    grid.set_threads(threads.get());
     r.classical_start = solve_with_ipopt(grid, r.x0, settings);
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }
   const std::unique_ptr<PlannerNlp> image_rows = image ? image_nlp(*image, problem) : nullptr;
+  if (image_rows) image_rows->set_threads(threads.get());
   // The classical start's Hessian model, for a step solved alone: with the image's rows beside
   // the step's (and in the turning walk's pair, step_pair.cpp) it led the safe solve to worse
   // local optima (walk seed 1: steps of 0.534 s instead of 0.483 s; the 0.02 rad turn: 0.905 s

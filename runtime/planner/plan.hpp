@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -27,6 +28,7 @@
 #include "runtime/kernels/model_kernels.hpp"
 #include "runtime/planner/boundary.hpp"
 #include "runtime/planner/certify.hpp"
+#include "runtime/planner/evaluation_threads.hpp"
 #include "runtime/planner/initial_guess.hpp"
 #include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/nlp.hpp"
@@ -55,7 +57,13 @@ struct PlanOptions {
     std::function<Trajectory(const Trajectory&)> map;
   };
   std::optional<Image> image;
+  /// Threads sharing each evaluation of a solve (EvaluationThreads); 1: the caller's alone. The
+  /// plan is the same to the bit with any number.
+  int threads = 1;
 };
+
+/// THREADS for a solve's evaluations, or nullptr for 1 (or fewer).
+std::unique_ptr<EvaluationThreads> evaluation_threads(int threads);
 
 struct PlanResult {
   std::string status;  // the solver's status, or "not_certified"

@@ -67,6 +67,9 @@ StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, cons
                               const ModelWithKernels& mb, const PlanOptions& options) {
   if (!ma.kernels || !mb.kernels) throw InternalError("plan_step_pair: no kernels");
   StepNlps sa = step_nlps(a, ma), sb = step_nlps(b, mb);
+  const std::unique_ptr<EvaluationThreads> threads = evaluation_threads(options.threads);
+  for (PlannerNlp* nlp : {sa.safe.get(), sa.classical.get(), sb.safe.get(), sb.classical.get()})
+    nlp->set_threads(threads.get());
   PairMap safe = pair_map(*sa.safe, sa.model, *sb.safe, sb.model);
   PairMap grid = pair_map(*sa.classical, sa.model, *sb.classical, sb.model);
   // The classical start's point seeds the safe solve: the same variables in the same places.

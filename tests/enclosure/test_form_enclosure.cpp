@@ -13,7 +13,8 @@
 //    inside every one. Each Taylor or centred enclosure must lie inside the natural one of the same
 //    piece (they are intersected with it), and the forms must have a common point.
 //  - UniformBoundContainsSampledValues: IntervalBounder::uniform over random [s0, s1] with random
-//    N_b and form contains every sampled value of every signal and constraint.
+//    N_b and form contains every sampled value of every signal and constraint; bounded in parts
+//    of its sub-intervals and merged (merge_bounds), it gives the same bounds to the bit.
 //  - AdaptiveBoundBracketsSampledMaximum: IntervalBounder::adaptive's `upper` is >= every sampled
 //    value of the constraint, and its `lower` is <= the largest sampled value.
 //
@@ -617,6 +618,19 @@ TEST_P(FormEnclosure, UniformBoundContainsSampledValues) {
       settings.splits = splits[rnd_->below(7)];
       const std::vector<Bound> b = bounder.uniform(c.gs, s0, s1, settings);
       ++bounds;
+      // The same bounds from the sub-intervals in parts of random lengths, merged in order (how
+      // the planner's threads take them): to the bit, worst sub-interval included.
+      std::vector<Bound> merged = bounder.uniform(c.gs, s0, s1, settings, 0, 0);
+      for (int first = 0; first < settings.splits;) {
+        const int count = 1 + rnd_->below(settings.splits - first);
+        merge_bounds(merged, bounder.uniform(c.gs, s0, s1, settings, first, count));
+        first += count;
+      }
+      for (int g = 0; g < ng; ++g) {
+        ASSERT_EQ(merged[g].enclosure, b[g].enclosure) << c.names[g];
+        ASSERT_EQ(merged[g].worst_lo, b[g].worst_lo) << c.names[g];
+        ASSERT_EQ(merged[g].worst_hi, b[g].worst_hi) << c.names[g];
+      }
       bound_points(*t.inputs, s0, s1, settings.splits, count, *rnd_, pts);
       for (const double s : pts) {
         ++points;

@@ -388,6 +388,87 @@ std::vector<std::vector<double>> equality_rows(PlannerNlp& nlp, const std::vecto
 // A limit's two sides at one instant (q_max and q_min at a grid point) are negated rows: the
 // Ipopt adapter hands each pair over as one two-sided row, which needs the value and the
 // gradient negated exactly at every X. The safe method's interval rows have none.
+/// The program evaluated with THREADS sharing its evaluations: the same values, gradient points,
+/// Jacobian, cost and counters, to the bit, as on one thread.
+void expect_same_with_threads(const Problem& p, int threads) {
+  auto serial = build(p), shared = build(p);
+  EvaluationThreads pool(threads);
+  shared->nlp->set_threads(&pool);
+  PlannerNlp &a = *serial->nlp, &b = *shared->nlp;
+  const size_t n = a.num_variables(), m = a.num_constraints();
+  for (std::uint64_t seed : {5u, 29u}) {
+    const std::vector<double> x = random_x(*serial, seed);
+    std::vector<double> ga(m), gb(m), ja(m * n), jb(m * n), ca(n), cb(n);
+    double va = 0.0, vb = 0.0;
+    ASSERT_TRUE(a.constraints(x.data(), ga.data()));
+    ASSERT_TRUE(b.constraints(x.data(), gb.data()));
+    ASSERT_TRUE(a.jacobian(x.data(), ja.data()));
+    ASSERT_TRUE(b.jacobian(x.data(), jb.data()));
+    ASSERT_TRUE(a.cost(x.data(), va, ca.data()));
+    ASSERT_TRUE(b.cost(x.data(), vb, cb.data()));
+    EXPECT_EQ(ga, gb);
+    EXPECT_EQ(a.gradient_points(), b.gradient_points());
+    EXPECT_EQ(ja, jb);
+    EXPECT_EQ(va, vb);
+    EXPECT_EQ(ca, cb);
+  }
+  const NlpCounters &ka = a.counters(), &kb = b.counters();
+  EXPECT_EQ(ka.constraint_evaluations, kb.constraint_evaluations);
+  EXPECT_EQ(ka.jacobian_evaluations, kb.jacobian_evaluations);
+  EXPECT_EQ(ka.cost_evaluations, kb.cost_evaluations);
+  EXPECT_EQ(ka.interval_evaluations, kb.interval_evaluations);
+  EXPECT_EQ(ka.point_evaluations, kb.point_evaluations);
+}
+
+TEST(Nlp, ThreadsChangeNothingSafeTaylorSplits) {
+  Problem p = step_problem(MethodKind::Safe, CostKind::Time);
+  p.discretisation.form = "taylor";
+  p.discretisation.order = 4;
+  p.discretisation.splits = 8;
+  expect_same_with_threads(p, 2);
+  expect_same_with_threads(p, 3);
+}
+
+TEST(Nlp, SafeGradientPointIsTheFirstLargestSample) {
+  Problem p = step_problem(MethodKind::Safe, CostKind::Time);
+  p.discretisation.form = "taylor";
+  p.discretisation.order = 4;
+  p.discretisation.splits = 3;
+  auto b = build(p);
+  PlannerNlp& nlp = *b->nlp;
+  EvaluationThreads pool(2);
+  nlp.set_threads(&pool);
+  const std::vector<double> x = random_x(*b, 41);
+  std::vector<double> g(static_cast<size_t>(nlp.num_constraints()));
+  ASSERT_TRUE(nlp.constraints(x.data(), g.data()));
+  const int samples = 2 * p.discretisation.splits;
+  for (size_t r = 0; r < nlp.rows().size(); ++r) {
+    const InequalityRow& row = nlp.rows()[r];
+    if (row.index < 0) continue;  // an instant row
+    double best = -std::numeric_limits<double>::infinity(), at = -1.0;
+    for (int i = 0; i <= samples; ++i) {
+      const double s = split_point(row.s0, row.s1, i, samples);
+      const double v = nlp.point_values(x.data(), s)[static_cast<size_t>(row.constraint)];
+      if (i == 0 || v > best) {
+        best = v;
+        at = s;
+      }
+    }
+    EXPECT_EQ(nlp.gradient_points()[r], at) << "row " << r;
+  }
+}
+
+TEST(Nlp, ThreadsChangeNothingSafeAdaptive) {
+  Problem p = step_problem(MethodKind::Safe, CostKind::Time);
+  p.discretisation.form = "centered";
+  p.discretisation.tol = 1e-3;
+  expect_same_with_threads(p, 2);
+}
+
+TEST(Nlp, ThreadsChangeNothingClassicalEnergy) {
+  expect_same_with_threads(step_problem(MethodKind::Classical, CostKind::Energy), 2);
+}
+
 TEST(Nlp, NegatedRowsAreExactlyNegatedAndOnlyAtOneInstant) {
   auto b = build(step_problem(MethodKind::Classical, CostKind::Time));
   PlannerNlp& nlp = *b->nlp;
