@@ -51,6 +51,7 @@ class PlannerTnlp : public Ipopt::TNLP {
   /// Whether the solve stopped on the stall rule (IpoptSettings::stall_iterations); the best
   /// feasible point is then in out.x.
   bool stalled() const { return stalled_; }
+  bool stuck() const { return stuck_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -121,8 +122,18 @@ class PlannerTnlp : public Ipopt::TNLP {
   // central path holds them away from the active limits, and an iterate far from the best one is
   // still travelling.
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number, Number,
-                             Number mu, Number, Number, Number, Number, Index,
-                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+                             Number mu, Number d_norm, Number regularization_size, Number, Number,
+                             Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    if (settings_.stuck_iterations > 0) {
+      const bool no_step =
+          d_norm <= settings_.stuck_step && regularization_size >= settings_.stuck_regularization;
+      stuck_run_ = no_step ? stuck_run_ + 1 : 0;
+      if (stuck_run_ >= settings_.stuck_iterations) {
+        stuck_ = true;
+        return false;
+      }
+    }
     if (settings_.stall_iterations <= 0) return true;
     const double scale = std::abs(best_cost_);
     const bool hovering = !best_x_.empty() && mu <= settings_.stall_mu &&
@@ -391,6 +402,8 @@ class PlannerTnlp : public Ipopt::TNLP {
   double window_cost_ = std::numeric_limits<double>::infinity();
   Index window_start_ = 0;
   bool stalled_ = false;
+  int stuck_run_ = 0;  // iterations in a row without a step (the stuck rule)
+  bool stuck_ = false;
   struct HessianModel {
     std::optional<DenseBfgs> bfgs;
     std::vector<double> at, grad, jac;  // the point of the last update, and its derivatives
@@ -567,7 +580,8 @@ SolveOutcome solve_once(SolverNlp& nlp, const std::vector<double>& x0,
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   out.ipopt_status = static_cast<int>(status);
-  out.status = tnlp->stalled() ? "solved_stalled" : status_text(status);
+  out.stuck = tnlp->stuck();
+  out.status = tnlp->stalled() ? "solved_stalled" : out.stuck ? "stuck" : status_text(status);
   out.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
                   tnlp->stalled();
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
@@ -576,13 +590,14 @@ SolveOutcome solve_once(SolverNlp& nlp, const std::vector<double>& x0,
 }
 
 /// Ipopt gave up (iteration limit, local infeasibility, failed restoration, a step it could not
-/// compute) without an evaluation error: worth another start from where it got to.
+/// compute, the stuck rule) without an evaluation error: worth another start from where it got to.
 bool restartable(const SolveOutcome& out) {
   using Ipopt::ApplicationReturnStatus;
   const auto s = static_cast<ApplicationReturnStatus>(out.ipopt_status);
   return !out.converged && out.error.empty() && !out.restart_x.empty() &&
-         (s == Ipopt::Maximum_Iterations_Exceeded || s == Ipopt::Infeasible_Problem_Detected ||
-          s == Ipopt::Restoration_Failed || s == Ipopt::Error_In_Step_Computation);
+         (out.stuck || s == Ipopt::Maximum_Iterations_Exceeded ||
+          s == Ipopt::Infeasible_Problem_Detected || s == Ipopt::Restoration_Failed ||
+          s == Ipopt::Error_In_Step_Computation);
 }
 
 }  // namespace

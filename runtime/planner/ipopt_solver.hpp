@@ -9,7 +9,8 @@
 // constraint residual), and constr_viol_tol equal to the equality tolerance; print_level 0 and no
 // banner unless verbose. No ipopt.opt file is read. Ipopt's result maps to a status string:
 //   solved, solved_to_acceptable_level, solved_stalled (IpoptSettings::stall_iterations),
-//   infeasible, max_iterations, max_cpu_time, failed: <reason>
+//   infeasible, max_iterations, max_cpu_time, stuck (IpoptSettings::stuck_iterations),
+//   failed: <reason>
 //
 // Debian's MUMPS is not thread-safe: solves are serialised by a process-wide mutex (run
 // concurrent solves in separate processes).
@@ -71,6 +72,14 @@ struct IpoptSettings {
   /// a few dynamic rows (torque, ZMP, friction), which a motion 0.01-0.3 % slower keeps, and
   /// otherwise meet every row to the tolerance only now and then. Empty: none tried.
   std::vector<double> slowed_factors;
+  /// The stuck rule, > 0: a solve whose steps have all been shorter than stuck_step (Ipopt's
+  /// scaled max-norm) with the Hessian regularised by at least stuck_regularization, for this
+  /// many iterations in a row, stops as "stuck" and counts as giving up (restarts). Such an
+  /// Ipopt cannot move again: the regularisation swamps the step, and before this rule a
+  /// walk's classical start spent 1,100 iterations and 32 s like that (docs/PERFORMANCE.md).
+  int stuck_iterations = 25;
+  double stuck_step = 1e-9;
+  double stuck_regularization = 1e6;
   double slowed_violation = 1e-2;
   int mumps_pivot_order = 6;  // QAMD: 2-3x faster than the automatic choice on these KKT systems
   bool verbose = false;       // Ipopt's iteration log on stdout (print_level 5)
@@ -93,6 +102,7 @@ struct SolveOutcome {
   int restarts = 0;               // restarts made (IpoptSettings::restarts)
   int slowed_candidates = 0;      // candidates that were slowed points (IpoptSettings)
   bool x_slowed = false;          // x is one of them (a stalled solve's best candidate)
+  bool stuck = false;             // the last start stopped on the stuck rule
   /// The dense BFGS model of the last start's optimisation phase (dense_hessian), for a solve
   /// of the same variables to begin with.
   std::optional<DenseBfgs> hessian;

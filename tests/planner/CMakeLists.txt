@@ -13,6 +13,7 @@ add_executable(test_planner
   test_stall_rule.cpp
   test_kkt_factor.cpp
   test_evaluation_threads.cpp
+  test_stuck_rule.cpp
 )
 # LAPACK's dsyev is test_kkt_factor's oracle for the inertia (the factorisation itself uses none).
 find_package(LAPACK REQUIRED)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "frontend/errors.hpp"
+#include "hs071.hpp"
 #include "runtime/planner/ipopt_solver.hpp"
 #include "runtime/planner/kkt_factor.hpp"
 #include "runtime/planner/ma27_interface.hpp"
@@ -22,6 +23,8 @@ extern "C" void dsyev_(const char* jobz, const char* uplo, const int* n, double*
 
 namespace safemotion::planner {
 namespace {
+
+using testing::Hs071;
 
 // A symmetric matrix as entries (lower triangle) and densely.
 struct Matrix {
@@ -395,48 +398,6 @@ TEST(KktFactor, TheMa27RoutinesFollowIpoptsRetries) {
               &iflag, icntl, cntl, info, &ops);
   EXPECT_EQ(info[0], 1);
 }
-
-// Hock and Schittkowski's problem 71 (Ipopt's own example): 4 variables in [1, 5], x1 x2 x3 x4
-// >= 25, sum of squares = 40, minimise x1 x4 (x1 + x2 + x3) + x3.
-class Hs071 : public SolverNlp {
- public:
-  int num_variables() const override { return 4; }
-  int num_constraints() const override { return 2; }
-  void variable_bounds(std::vector<double>& lo, std::vector<double>& hi) const override {
-    lo.assign(4, 1.0);
-    hi.assign(4, 5.0);
-  }
-  void constraint_bounds(std::vector<double>& lo, std::vector<double>& hi) const override {
-    lo = {25.0, 40.0};
-    hi = {std::numeric_limits<double>::infinity(), 40.0};
-  }
-  bool cost(const double* x, double& value, double* gradient) override {
-    value = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
-    if (gradient) {
-      gradient[0] = x[3] * (2 * x[0] + x[1] + x[2]);
-      gradient[1] = x[0] * x[3];
-      gradient[2] = x[0] * x[3] + 1;
-      gradient[3] = x[0] * (x[0] + x[1] + x[2]);
-    }
-    return true;
-  }
-  bool constraints(const double* x, double* g) override {
-    g[0] = x[0] * x[1] * x[2] * x[3];
-    g[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
-    return true;
-  }
-  const std::vector<std::pair<int, int>>& jacobian_structure() const override { return structure_; }
-  bool jacobian_values(const double* x, double* v) override {
-    v[0] = x[1] * x[2] * x[3], v[1] = x[0] * x[2] * x[3], v[2] = x[0] * x[1] * x[3];
-    v[3] = x[0] * x[1] * x[2];
-    for (int i = 0; i < 4; ++i) v[4 + i] = 2 * x[i];
-    return true;
-  }
-
- private:
-  std::vector<std::pair<int, int>> structure_ = {{0, 0}, {0, 1}, {0, 2}, {0, 3},
-                                                 {1, 0}, {1, 1}, {1, 2}, {1, 3}};
-};
 
 // HS071 with its product row given twice, as p <= 30 and as -p <= -25, and declared a negated
 // pair (SolverNlp::negated_rows): the adapter hands Ipopt one row 25 <= p <= 30, and the solve
