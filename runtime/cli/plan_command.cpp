@@ -53,16 +53,20 @@ int plan_walk_command(const Problem& p, const std::string& output,
                    : "step 2 (and every even step), stance ")
         << w.problems[k].model.root << ":\n"
         << planner::plan_summary(w.problems[k], w.results[k]);
-  if (p.walk->turn != 0.0 && p.walk->steps > 1)
+  if (p.walk->turn != 0.0 && p.walk->steps > 1) {
     out << "safeplan: walk: steps 1 and 2 solved together in " << w.solve_seconds
-        << " s (a turn of " << p.walk->turn << " rad per step)"
-        << (w.results.size() == 2 ? ", then each certified on its own sole" : "") << "\n";
-  else
+        << " s (a turn of " << p.walk->turn << " rad per step";
+    if (w.continued_from_turn != 0.0)
+      out << "; that solve failed, so they were solved again from the pair of a "
+          << w.continued_from_turn << " rad turn";
+    out << ")" << (w.results.size() == 2 ? ", then each certified on its own sole" : "") << "\n";
+  } else {
     out << "safeplan: walk: step 1 solved in " << w.solve_seconds << " s ("
         << (w.passes > 1 ? std::to_string(w.passes) +
                                " times: its image failed, solved again with headroom for it"
                          : std::string("once"))
         << "), its mirror image certified in " << w.certify_seconds << " s\n";
+  }
   for (const std::string& f : w.image_failures) out << "safeplan: walk: " << f << "\n";
   out << "safeplan: walk: " << w.message
       << (w.document.is_null() ? "; nothing written" : "; wrote " + output) << "\n";

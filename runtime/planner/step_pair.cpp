@@ -64,7 +64,8 @@ PairMap pair_map(PlannerNlp& a, const Model& ma, PlannerNlp& b, const Model& mb)
 }  // namespace
 
 StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, const Problem& b,
-                              const ModelWithKernels& mb, const PlanOptions& options) {
+                              const ModelWithKernels& mb, const PlanOptions& options,
+                              const std::vector<double>* given_start) {
   if (!ma.kernels || !mb.kernels) throw InternalError("plan_step_pair: no kernels");
   StepNlps sa = step_nlps(a, ma), sb = step_nlps(b, mb);
   const std::unique_ptr<EvaluationThreads> threads = evaluation_threads(options.threads);
@@ -90,8 +91,10 @@ StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, cons
   StepPairResult r;
   const IpoptSettings settings = solver_settings(a, safe.variables, options);
   const bool safe_method = a.discretisation.method == MethodKind::Safe;
-  std::vector<double> start = y;
-  if (a.solver.classical_start && safe_method) {
+  if (given_start && given_start->size() != y.size())
+    throw InternalError("plan_step_pair: a start of another size than the joined variables");
+  std::vector<double> start = given_start ? *given_start : y;
+  if (!given_start && a.solver.classical_start && safe_method) {
     r.classical_start = solve_with_ipopt(joined_grid, y, settings);
     if (r.classical_start->converged && !r.classical_start->x.empty()) start = r.classical_start->x;
   }

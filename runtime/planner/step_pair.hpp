@@ -15,15 +15,18 @@ namespace safemotion::planner {
 
 struct StepPairResult {
   PlanResult a, b;     // each certified on its own chain (certify_given), when solved
-  SolveOutcome solve;  // the joined safe solve
+  SolveOutcome solve;  // the joined safe solve (solve.x: the joined variables, a START below)
   std::optional<SolveOutcome> classical_start;
   std::string message;  // why there is no pair, when the solve failed
 };
 
 /// Solves A (on MA) and B (on MB) together. Both must be rest-to-rest steps without cyclic
 /// conditions on chains with the same joints (InternalError otherwise); A's targets place the
-/// feet, B's ends are A's postures. Throws UserError as plan().
+/// feet, B's ends are A's postures. START: the safe solve begins there, without a classical
+/// start (the joined variables of another pair of the same shape: a smaller turn's solve.x);
+/// otherwise at A's and B's initial guesses. Throws UserError as plan().
 StepPairResult plan_step_pair(const Problem& a, const ModelWithKernels& ma, const Problem& b,
-                              const ModelWithKernels& mb, const PlanOptions& options);
+                              const ModelWithKernels& mb, const PlanOptions& options,
+                              const std::vector<double>* start = nullptr);
 
 }  // namespace safemotion::planner

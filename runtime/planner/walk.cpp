@@ -337,9 +337,29 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
   const ModelWithKernels& first = kernels(w.problems[0]);
   if (walk.walk && walk.walk->turn != 0.0 && w.problems.size() == 2) {
     const auto started = Clock::now();
-    StepPairResult pair =
-        plan_step_pair(w.problems[0], first, w.problems[1], kernels(w.problems[1]), options);
+    const ModelWithKernels& second = kernels(w.problems[1]);
+    StepPairResult pair = plan_step_pair(w.problems[0], first, w.problems[1], second, options);
     w.passes = 1;
+    if (!pair.solve.converged) {
+      // Continuation: the pair of half the turn, from its own guesses, then this turn's pair from
+      // that solution. The programs have the same shape; only the feet's yaw targets differ.
+      Problem half = walk;
+      half.walk->turn = 0.5 * walk.walk->turn;
+      const StepPairResult smaller = plan_step_pair(walk_step_problem(half, 0), first,
+                                                    walk_step_problem(half, 1), second, options);
+      w.passes = 2;
+      std::string tried = "; the pair of half the turn (" + number(half.walk->turn) + " rad) ";
+      if (smaller.solve.converged) {
+        pair =
+            plan_step_pair(w.problems[0], first, w.problems[1], second, options, &smaller.solve.x);
+        w.passes = 3;
+        w.continued_from_turn = half.walk->turn;
+        tried += "was solved, but this turn's from it was not either";
+      } else {
+        tried += "was not solved either";
+      }
+      if (!pair.solve.converged) pair.message += tried;
+    }
     w.solve_seconds = seconds_since(started);
     if (!pair.a.document || !pair.b.document) {
       w.results = {pair.a};
@@ -470,6 +490,7 @@ WalkResult finish_walk(const Problem& walk, const StepKernels& kernels, WalkResu
                 {"duration", duration},
                 {"planning",
                  {{"passes", w.passes},
+                  {"continued_from_turn", w.continued_from_turn},
                   {"solve_seconds", w.solve_seconds},
                   {"certify_seconds", w.certify_seconds}}},
                 {"problem",

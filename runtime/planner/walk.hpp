@@ -105,7 +105,11 @@ struct WalkResult {
   int exit_code = 1;                // 0 only when certified
   std::string message;
   nlohmann::ordered_json document;  // the walk document, when both steps have a document
-  int passes = 0;                   // solves of step 1: 1, or more with headroom for its image
+  /// Solves of step 1: 1, or more with headroom for its image. A turning walk's pair: 1; 2 when
+  /// it failed and the pair of half the turn was solved (and failed); 3 when this turn's pair
+  /// was then solved again from that one's solution (continued_from_turn: that half turn).
+  int passes = 0;
+  double continued_from_turn = 0.0;
   std::vector<std::string> image_failures;  // per solve whose image failed: the rows it broke
   double solve_seconds = 0.0;               // their wall time (kernels not included)
   double certify_seconds = 0.0;             // wall time certifying the images on the other sole

@@ -72,3 +72,6 @@ set_tests_properties(planner.plan_models PROPERTIES LABELS planner TIMEOUT 300)
 # The 5 cm step with cyclic periodic and with boundary.rest, planned, certified and verified
 # through the command line; verify refusing a file whose stated end conditions do not hold.
 safeplan_cli_test(continuity_cli)
+
+# A turning walk whose pair is not solved: tried again from the pair of half the turn.
+safeplan_cli_test(walk_turn_cli)

@@ -3,8 +3,8 @@
 // the other sole with no targets of its own; both are exchanges of feet at both ends (flat rows
 // at both, the ground band); the walk's structure check takes such steps and refuses a step
 // without cyclic conditions that does not state its exchanges; a lone file stating exchanges
-// gets no ground band. (The planned turning walk is
-// checked by the KDL oracle, tests/correctness walk_turn_oracle.)
+// gets no ground band. (The planned turning walk is checked by the KDL oracle, tests/correctness
+// walk_turn_oracle; an unsolved pair, by test_walk_turn_cli.cpp.)
 #include <gtest/gtest.h>
 
 #include "runtime/bound/constraints.hpp"
