@@ -81,7 +81,7 @@ Command add_plan_command(CLI::App& app) {
     std::string output;
     bool verbose = false;
     std::vector<std::string> ipopt;
-    int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 256);
   };
   auto f = std::make_shared<Flags>();
   CLI::App* cmd = app.add_subcommand("plan", "solve a planning problem (Ipopt) and certify it");

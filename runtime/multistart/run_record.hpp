@@ -7,7 +7,7 @@
 //   status            the planner's status (runtime/planner/plan.hpp): solved,
 //                     solved_to_acceptable_level, solved_stalled, not_certified (a safe solve
 //                     that converged without a certificate), infeasible, max_iterations,
-//                     failed: ..., error: ... (the run threw; a short message), or
+//                     stuck, failed: ..., error: ... (the run threw; a short message), or
 //                     crashed: ... (the worker process died)
 //   converged         1 when the solver converged (the planner's own verdict, so a status the
 //                     planner adds later needs no change here), else 0

@@ -12,17 +12,25 @@ EvaluationThreads::EvaluationThreads(int threads) {
     throw std::invalid_argument("evaluation threads: " + std::to_string(threads) + " (at least 1)");
   // A thread started here inherits this thread's floating-point environment (POSIX), the one
   // the planner checks.
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
+  try {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
+  } catch (...) {  // a thread that could not start: stop those that did
+    stop_workers();
+    throw;
+  }
 }
 
-EvaluationThreads::~EvaluationThreads() {
+void EvaluationThreads::stop_workers() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
   for (std::thread& w : workers_) w.join();
+  workers_.clear();
 }
+
+EvaluationThreads::~EvaluationThreads() { stop_workers(); }
 
 void EvaluationThreads::run(int count, const std::function<void(int, int)>& task) {
   if (running_.exchange(true)) throw InternalError("evaluation threads: a run within a run");

@@ -1,6 +1,6 @@
 // Threads that share one evaluation of the planner's program (PlannerNlp): the safe rows'
-// enclosures interval by interval, the Jacobian's gradients point by point. Ipopt asks for one
-// evaluation at a time, and almost all of a safe solve's time is spent in them
+// enclosures sub-interval by sub-interval, the Jacobian's gradients point by point. Ipopt asks for
+// one evaluation at a time, and almost all of a safe solve's time is spent in them
 // (docs/PERFORMANCE.md), so one solve uses the machine's cores.
 //
 // Every task writes its own results only, and each task's arithmetic does not depend on which
@@ -29,14 +29,16 @@ class EvaluationThreads {
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
   /// Calls TASK(i, thread) once for each i in [0, COUNT), on the caller's thread (thread 0) and
-  /// the others (1 .. size() - 1), and returns when all have returned. After an exception no
-  /// new task starts, and the first exception is rethrown here. One run at a time: a run from
+  /// the others (1 .. size() - 1), and returns when all have returned. Once an exception is
+  /// caught no task is handed out (one already taken may still start), and the first exception
+  /// caught is rethrown here. One run at a time: a run from
   /// within a task, or from two threads at once, is an InternalError.
   void run(int count, const std::function<void(int task, int thread)>& task);
 
  private:
   void work(int thread);
   void drain(int thread);
+  void stop_workers();
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;

@@ -125,32 +125,19 @@ class PlannerTnlp : public Ipopt::TNLP {
                              Number mu, Number d_norm, Number regularization_size, Number, Number,
                              Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    if (settings_.stuck_iterations > 0) {
-      const bool no_step =
-          d_norm <= settings_.stuck_step && regularization_size >= settings_.stuck_regularization;
-      stuck_run_ = no_step ? stuck_run_ + 1 : 0;
-      if (stuck_run_ >= settings_.stuck_iterations) {
-        stuck_ = true;
-        return false;
-      }
+    const bool no_step =
+        d_norm <= settings_.stuck_step && regularization_size >= settings_.stuck_regularization;
+    stuck_run_ = no_step ? stuck_run_ + 1 : 0;
+    // The stall rule first: a stalled solve returns its best candidate, a stuck one gives up.
+    if (stall_rule_stops(iter, obj_value, mu)) {
+      stalled_ = true;
+      return false;
     }
-    if (settings_.stall_iterations <= 0) return true;
-    const double scale = std::abs(best_cost_);
-    const bool hovering = !best_x_.empty() && mu <= settings_.stall_mu &&
-                          obj_value - best_cost_ <= settings_.stall_hover * scale &&
-                          best_cost_ - obj_value <= settings_.stall_hover_below * scale;
-    const bool improved =
-        std::isfinite(window_cost_)
-            ? best_cost_ < window_cost_ - settings_.stall_change * std::abs(window_cost_)
-            : !best_x_.empty();
-    if (!hovering || improved) {
-      window_cost_ = best_cost_;
-      window_start_ = iter;
-      return true;
+    if (settings_.stuck_iterations > 0 && stuck_run_ >= settings_.stuck_iterations) {
+      stuck_ = true;
+      return false;
     }
-    if (iter - window_start_ < settings_.stall_iterations) return true;
-    stalled_ = true;
-    return false;
+    return true;
   }
 
   bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
@@ -239,6 +226,25 @@ class PlannerTnlp : public Ipopt::TNLP {
   }
 
  private:
+  // The stall rule (the comment above intermediate_callback) at iteration ITER.
+  bool stall_rule_stops(Index iter, Number obj_value, Number mu) {
+    if (settings_.stall_iterations <= 0) return false;
+    const double scale = std::abs(best_cost_);
+    const bool hovering = !best_x_.empty() && mu <= settings_.stall_mu &&
+                          obj_value - best_cost_ <= settings_.stall_hover * scale &&
+                          best_cost_ - obj_value <= settings_.stall_hover_below * scale;
+    const bool improved =
+        std::isfinite(window_cost_)
+            ? best_cost_ < window_cost_ - settings_.stall_change * std::abs(window_cost_)
+            : !best_x_.empty();
+    if (!hovering || improved) {
+      window_cost_ = best_cost_;
+      window_start_ = iter;
+      return false;
+    }
+    return iter - window_start_ >= settings_.stall_iterations;
+  }
+
   // Evaluation errors become a failed evaluation (Ipopt then shortens the step) with the
   // message kept; exceptions never cross Ipopt.
   template <class F>

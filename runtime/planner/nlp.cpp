@@ -325,6 +325,10 @@ bool PlannerNlp::evaluate(const double* x) {
   const int ne = num_equalities();
   eval_.g.assign(static_cast<size_t>(num_constraints()), 0.0);
   eval_.points.assign(rows_.size(), 0.0);
+  struct CollectPoints {  // on every way out, an exception's included
+    PlannerNlp& nlp;
+    ~CollectPoints() { nlp.collect_points(); }
+  } collect{*this};
   try {
     const Trajectory t = trajectory(x);
     Scratch& w = scratch_[0];
@@ -345,7 +349,8 @@ bool PlannerNlp::evaluate(const double* x) {
         }
       }
     } else if (d.tol > 0.0) {
-      // Interval by interval, each on any thread: every row of a group is written by its task.
+      // Adaptive bisection: interval by interval, each on any thread, every row of a group
+      // written by its task.
       const InputEnclosures inputs(t);
       std::vector<long> enclosures(static_cast<size_t>(groups), 0);
       for_each(groups, [&](int k, Scratch&) {
@@ -405,10 +410,8 @@ bool PlannerNlp::evaluate(const double* x) {
       eval_.points[r] = rows_[r].s0;
     }
   } catch (const std::invalid_argument&) {
-    collect_points();
     return false;  // no trajectory for this X (T <= 0 or not finite)
   }
-  collect_points();
   eval_.ok = all_finite(eval_.g);
   return eval_.ok;
 }

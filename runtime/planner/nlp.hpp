@@ -136,8 +136,9 @@ class PlannerNlp : public SolverNlp {
   Trajectory trajectory(const double* x) const;
   const NlpCounters& counters() const { return counters_; }
 
-  /// Shares the safe rows' enclosures (interval by interval) and the Jacobian's gradients
-  /// (point by point) among THREADS; nullptr: this thread alone. The values do not depend on it.
+  /// Shares the safe rows' enclosures (sub-interval by sub-interval with uniform splitting,
+  /// interval by interval with adaptive bisection) and the Jacobian's gradients (point by point)
+  /// among THREADS; nullptr: this thread alone. The values do not depend on it.
   /// THREADS must outlive its use here, and serve one evaluation at a time.
   void set_threads(EvaluationThreads* threads);
 

@@ -89,7 +89,11 @@ Json solver_json(const PlanResult& r, const Problem& problem, const PlannerNlp& 
               {"mu", settings.stall_mu},
               {"slowed_factors", settings.slowed_factors},
               {"slowed_violation", settings.slowed_violation},
-              {"slowed_candidates", r.solve.slowed_candidates}}}};
+              {"slowed_candidates", r.solve.slowed_candidates}}},
+            {"stuck_rule",
+             {{"iterations", settings.stuck_iterations},
+              {"step", settings.stuck_step},
+              {"regularization", settings.stuck_regularization}}}};
   if (r.image_inequalities > 0)
     j["image_inequalities"] = {
         {"rows", r.image_inequalities},

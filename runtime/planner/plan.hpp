@@ -8,8 +8,8 @@
 //      ipopt_solver.hpp); for the safe method
 //      the certificate also holds (every guaranteed bound within its real limit, no tolerance).
 //      The document is complete and should be written.
-//   1  the solver failed (status infeasible, max_iterations, failed: ...): no document, nothing
-//      is written; or a safe solve converged but its certificate does not hold (status
+//   1  the solver failed (status infeasible, max_iterations, stuck, failed: ...): no document,
+//      nothing is written; or a safe solve converged but its certificate does not hold (status
 //      "not_certified"): the document is complete, marked "certified": false, and written for
 //      inspection.
 // Input errors (unknown joints in limits, bad targets, ...) throw UserError (exit 2).

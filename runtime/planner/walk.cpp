@@ -349,7 +349,7 @@ WalkResult plan_walk(const Problem& walk, const StepKernels& kernels, const Plan
                                                     walk_step_problem(half, 1), second, options);
       w.passes = 2;
       std::string tried = "; the pair of half the turn (" + number(half.walk->turn) + " rad) ";
-      if (smaller.solve.converged) {
+      if (smaller.solve.converged && !smaller.solve.x.empty()) {
         pair =
             plan_step_pair(w.problems[0], first, w.problems[1], second, options, &smaller.solve.x);
         w.passes = 3;
