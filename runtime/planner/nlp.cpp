@@ -250,9 +250,9 @@ Trajectory PlannerNlp::trajectory(const double* x) const {
 void PlannerNlp::point(const Trajectory& t, double s, bool gradients, Point& out, Scratch& w) {
   const int n = kernels_.joints, nin = kernels_.inputs(), nout = kernels_.outputs();
   const int nv = num_variables();
+  t.sample_with_derivatives(s, w.sample, w.derivs);
   const TrajectorySample& sample = w.sample;
   const TrajectoryDerivatives& derivs = w.derivs;
-  t.sample_with_derivatives(s, w.sample, w.derivs);
   for (int i = 0; i < n; ++i) {
     w.in[static_cast<size_t>(i)] = sample.q[static_cast<size_t>(i)];
     w.in[static_cast<size_t>(n + i)] = sample.qd[static_cast<size_t>(i)];
