@@ -17,7 +17,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/kernel_enclosure.cmake)
 # Inclusion forms over normalised time (PieceEnclosure natural, centred and Taylor, and the
 # uniform and adaptive bounders) against dense samples of random trajectories of the shipped
 # kernels. SAFEMOTION_SEED and SAFEMOTION_ENCLOSURE_SAMPLES as for test_kernel_enclosure.
-add_executable(test_form_enclosure ${CMAKE_CURRENT_SOURCE_DIR}/test_form_enclosure.cpp)
+add_executable(test_form_enclosure ${CMAKE_CURRENT_SOURCE_DIR}/test_form_enclosure.cpp
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/test_bound_enclosure.cpp)
 target_link_libraries(test_form_enclosure PRIVATE safemotion_shipped GTest::gtest_main)
 target_compile_definitions(test_form_enclosure PRIVATE
                            SAFEMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
